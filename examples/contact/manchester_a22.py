@@ -1,6 +1,6 @@
 """Manchester Contact Benchmark, case A-2.2: S1002 / UIC60 (canted 1:40), y = 0 ... 10 mm, yaw 2.4 y mrad.
 
-Set-up (Shackleton & Iwnicki, VSD 46, 2008; ``shared/data/README.md``): benchmark profile files,
+Set-up (Shackleton & Iwnicki, VSD 46, 2008; ``track/data/profiles/NOTICE.md``): benchmark profile files,
 gauge 1435 mm at 14 mm below the rail top, flange backs 1360 mm apart (flange back at -70 mm on
 the wheel file), nominal radius 460 mm, 10 kN vertical load per wheel, mu = 0.3, G = 82 GPa,
 nu = 0.28. Quasi-static rolling at V = 2 m/s (the speed CONTACT's benchmark inputs use) with no
@@ -22,12 +22,12 @@ from pathlib import Path
 
 import numpy as np
 
-from track.profiles import read_simpack
+from track.profiles import read_simpack, reference_profiles
 from vtcs.cosim import WheelsetContactModel
 from vtcs.cosim.steady_rolling import FLANGE_ANGLE, flange_onset, steady_rolling, wheel_models
 
 ROOT = Path(__file__).resolve().parents[2]
-PROFILES = ROOT / ".." / "shared" / "data" / "profiles"
+PROFILES = reference_profiles()
 G, NU, MU = 82e9, 0.28, 0.3
 MATERIAL = {"E": 2 * G * (1 + NU), "nu": NU, "mu": MU}
 TRACK = {"gauge": 1.435, "inclination": 0.0, "flange_back": 1.360, "r0": 0.46, "flange_back_position": -0.070}

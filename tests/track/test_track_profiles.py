@@ -1,20 +1,18 @@
-"""Profiles: construction checks, readers on the shared reference files, rail arcs, wear generators."""
-
-from pathlib import Path
+"""Profiles: construction checks, readers on the shipped reference files, rail arcs, wear generators."""
 
 import numpy as np
 import pytest
 
 from track.profiles import (Profile, ProfileError, ground_rail, inclined, rail_60e1, rail_60e2, rail_profile,
-                            read_profile, read_simpack, read_xy)
+                            read_profile, read_simpack, read_xy, reference_profiles)
 
-DATA = Path(__file__).parents[2] / ".." / "shared" / "data"
-PROFILES = DATA / "profiles"
+PROFILES = reference_profiles()
 
 
-def test_shared_data_present():
-    # the shared reference data are required: a missing folder must fail, not skip
-    assert (PROFILES / "MBench_S1002_v3.prw").is_file()
+def test_reference_profiles_shipped():
+    # the reference profiles ship with the package, with their licence notice: a missing file fails
+    for name in ("MBench_S1002_v3.prw", "MBench_UIC60_v3.prr", "NOTICE.md", "uic519/RUIC519A.dat"):
+        assert (PROFILES / name).is_file(), name
 
 
 def _arc(n=50, radius=0.05):

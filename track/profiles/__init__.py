@@ -4,7 +4,7 @@ ground/worn rail generator. Coordinates in metres, ``y`` to the field side, ``z`
 
 from .profile import Profile, ProfileError, ProfileGraph
 from .rails import RAIL_ARCS, ground_rail, inclined, rail_60e1, rail_60e2, rail_profile
-from .readers import read_profile, read_simpack, read_xy
+from .readers import read_profile, read_simpack, read_xy, reference_profiles
 
 __all__ = ["RAIL_ARCS", "Profile", "ProfileError", "ProfileGraph", "ground_rail", "inclined", "rail_60e1",
-           "rail_60e2", "rail_profile", "read_profile", "read_simpack", "read_xy"]
+           "rail_60e2", "rail_profile", "read_profile", "read_simpack", "read_xy", "reference_profiles"]

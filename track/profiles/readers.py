@@ -16,10 +16,18 @@ import numpy as np
 
 from .profile import Profile, ProfileError
 
-__all__ = ["read_profile", "read_simpack", "read_xy"]
+__all__ = ["read_profile", "read_simpack", "read_xy", "reference_profiles"]
 
 _UNITS = {"m": 1.0, "mm": 1e-3}
 _SPLIT = re.compile(r"[,;\s]+")
+
+
+def reference_profiles() -> Path:
+    """The folder of the shipped third-party reference profiles (Manchester benchmark S1002 / UIC60
+    1:40, UIC 519 wheels A, B, H, I and rail A); sources and licences in its ``NOTICE.md``."""
+    from importlib import resources
+
+    return Path(str(resources.files("track") / "data" / "profiles"))
 
 
 def _scale(units: str, path: Path) -> float:

@@ -1,16 +1,15 @@
 """Contact geometry: kernel vs a slow numpy reference, rigid contact, multi-point contact, flags."""
 
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from track.profiles import Profile, rail_60e1, read_simpack
+from track.profiles import Profile, rail_60e1, read_simpack, reference_profiles
 from vtcs.contact._geometry_kernels import slice_gaps
 from vtcs.contact.geometry import ContactGeometry, ContactGeometryError, TrackProfiles, WheelsetProfiles
 from vtcs.contact.wheel_profiles import conical_wheel, s1002
 
-PROFILES = Path(__file__).parents[3] / ".." / "shared" / "data" / "profiles"
+PROFILES = reference_profiles()
 
 
 @pytest.fixture(scope="module")

@@ -5,11 +5,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from track.profiles import read_xy
+from track.profiles import read_xy, reference_profiles
 from vtcs.contact.conicity import (METHODS, ConicityError, conicity_curve, conicity_of_profiles,
                                    equivalent_conicity, equivalent_conicity_from_delta_r, oscillation_centre)
 
-DATA = Path(__file__).parents[3] / ".." / "shared" / "data"
+#: EN 15302 Annex E Delta r functions (tests/data/en15302/NOTICE.md: source, MIT licence)
+EN15302 = Path(__file__).parents[2] / "data" / "en15302"
+PROFILES = reference_profiles()
 #: lateral grids [mm] of the Annex E Delta r files (data README)
 GRIDS = {"E1": (-6.8, 6.8), "E2": (-6.8, 6.8), "E3": (-6.8, 6.8), "E4": (-7.1, 7.1), "E5": (-6.8, 6.8),
          "E6": (-6.9, 6.8), "E7": (-6.8, 6.7), "E8": (-7.1, 7.0), "E9": (-6.8, 6.8)}
@@ -27,7 +29,7 @@ def tolerance(tan_gamma):
 def annex_e(case):
     lo, hi = GRIDS[case]
     y = (lo + 0.1 * np.arange(int(round((hi - lo) / 0.1)) + 1)) * 1e-3
-    dr = np.loadtxt(DATA / "en15302" / f"dr_{case}.dat") * 1e-3
+    dr = np.loadtxt(EN15302 / f"dr_{case}.dat") * 1e-3
     assert dr.size == y.size
     return y, dr
 
@@ -109,8 +111,8 @@ def test_annex_e_from_reference_profiles(case):
     920/918 mm for E5-E8) through the contact geometry, conicity within the Annex F tolerance of the
     value from the standard's own Delta r function."""
     left, right, radius = PAIRS[case]
-    wheels = {n: read_xy(DATA / "profiles" / "uic519" / f"RUIC519{n}.dat", "wheel") for n in {left, right}}
-    rail = read_xy(DATA / "profiles" / "uic519" / "SUIC519A.dat", "rail")
+    wheels = {n: read_xy(PROFILES / "uic519" / f"RUIC519{n}.dat", "wheel") for n in {left, right}}
+    rail = read_xy(PROFILES / "uic519" / "SUIC519A.dat", "rail")
     amps = AMPLITUDES[:4]
     res = conicity_of_profiles((wheels[left], wheels[right]), rail, amps, gauge=1.43516, inclination=0.0,
                                nominal_radius=radius)
@@ -131,8 +133,8 @@ def test_s1002_on_60e1_1_40_agrees_with_the_manchester_benchmark_profiles():
 
     tan = equivalent_conicity("S1002", "60E1", 3e-3, gauge=1.435, inclination=1 / 40)
     assert isinstance(tan, float)
-    w = read_simpack(DATA / "profiles" / "MBench_S1002_v3.prw")
-    r = read_simpack(DATA / "profiles" / "MBench_UIC60_v3.prr")
+    w = read_simpack(PROFILES / "MBench_S1002_v3.prw")
+    r = read_simpack(PROFILES / "MBench_UIC60_v3.prr")
     bench = equivalent_conicity(w, r, 3e-3, gauge=1.435, inclination=0.0)
     assert abs(tan - bench) <= tolerance(bench)
     assert 0.15 < tan < 0.20

@@ -1,7 +1,7 @@
 """Manchester Contact Benchmark case A-2.2 (S1002 / UIC60 1:40, y = 0..10 mm, yaw 2.4 y mrad) with
 Kik-Piotrowski + strip-wise FASTSIM in steady free rolling (vtcs.cosim.steady_rolling).
 
-Sources: set-up Shackleton & Iwnicki, VSD 46 (2008) and shared/data/README.md; reference values
+Sources: set-up Shackleton & Iwnicki, VSD 46 (2008) and track/data/profiles/NOTICE.md; reference values
 of a participating code: the CONTACT library's A-2.2 inputs (github eve70a/CONTACT,
 examples/mbench_a22_left.inp, Apache-2.0), whose wheelset roll was solved by CONTACT for 10 kN
 on each wheel and whose pitch velocity for a zero net pitch moment at V = 2 m/s (CONTACT user
@@ -10,18 +10,17 @@ flange-side wheel at y = 5 mm). The benchmark paper's own result curves were not
 """
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from track.profiles import read_simpack
+from track.profiles import read_simpack, reference_profiles
 from vtcs.contact.geometry import ContactGeometry, TrackProfiles, WheelsetProfiles
 from vtcs.cosim import WheelsetContactModel
 from vtcs.cosim.steady_rolling import (FLANGE_ANGLE, SteadyRollingError, flange_onset, steady_rolling,
                                        wheel_models)
 
-PROFILES = Path(__file__).parents[3] / ".." / "shared" / "data" / "profiles"
+PROFILES = reference_profiles()
 G, NU, MU = 82e9, 0.28, 0.3
 MATERIAL = {"E": 2 * G * (1 + NU), "nu": NU, "mu": MU}
 TRACK = {"gauge": 1.435, "inclination": 0.0, "flange_back": 1.360, "r0": 0.46, "flange_back_position": -0.070}

@@ -1,14 +1,13 @@
 """Wheel profiles: S1002 closed form, cone, hollow-worn generator, names without public data."""
 
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from track.profiles import ProfileError, read_simpack
+from track.profiles import ProfileError, read_simpack, reference_profiles
 from vtcs.contact.wheel_profiles import _S1002_BOUNDS, conical_wheel, hollow_worn_wheel, s1002, s1002_height, wheel_profile
 
-PROFILES = Path(__file__).parents[3] / ".." / "shared" / "data" / "profiles"
+PROFILES = reference_profiles()
 
 
 def test_s1002_sections_join_continuously():

@@ -1,6 +1,6 @@
 """Park's stiffly-stable method: order, spectral radius, start-up, nonlinear forces.
 
-Sources: Park, J. Appl. Mech. 42 (1975) 464-470; /work/shared/FIELD-NOTES.md
+Sources: Park, J. Appl. Mech. 42 (1975) 464-470; docs/theory/integrators.md
 (spectral radius 0.98 at omega*dt = 1, 0.43 at omega*dt = 10).
 """
 

@@ -1,7 +1,7 @@
 """Zhai's explicit method: order, stability limit, start-up, no weak instability.
 
 Sources: Zhai, IJNME 39 (1996) 4199-4214 (scheme, psi = phi = 1/2, stability
-limit omega*dt = 2 undamped); /work/shared/FIELD-NOTES.md "Numerics and
+limit omega*dt = 2 undamped); docs/theory/integrators.md "Numerics and
 integrators" (damped limits 1.92 / 1.81 / 1.64 at zeta 0.02 / 0.05 / 0.10).
 """
 
