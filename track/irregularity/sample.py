@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import csv
 import os
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -122,7 +123,8 @@ class IrregularitySample:
             with h5py.File(tmp, "w") as h5:
                 h5.attrs["format"] = "vtcs-irregularity-1"
                 for k, v in self.metadata.items():
-                    h5.attrs[k] = v
+                    # a 128-bit seed has no HDF5 integer type: it is stored as its decimal digits
+                    h5.attrs[k] = str(v) if k == "seed" else v
                 h5.create_dataset("s", data=self.s).attrs["unit"] = "m"
                 for n, v in self.components.items():
                     h5.create_dataset(f"components/{n}", data=v).attrs["unit"] = "m"
@@ -138,6 +140,8 @@ class IrregularitySample:
             if h5.attrs.get("format") != "vtcs-irregularity-1":
                 raise TrackError(f"{path}: not a vtcs irregularity file (attribute format missing)")
             meta = {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in h5.attrs.items() if k != "format"}
+            if "seed" in meta:
+                meta["seed"] = int(meta["seed"])
             return cls(h5["s"][()], {n: d[()] for n, d in h5["components"].items()}, meta)
 
     def plot(self, path: str | os.PathLike) -> None:
@@ -234,7 +238,9 @@ def read_csv(path: str | os.PathLike) -> IrregularitySample:
     """
     path = Path(path)
     with open(path, newline="") as fh:
-        header = next(csv.reader(fh))
+        header = next(csv.reader(fh), None)
+    if not header:
+        raise TrackError(f"{path}: empty file; expected a header 's [m], <component> [mm|m], ...' and rows")
     names, scales = [], []
     for col in header:
         col = col.strip()
@@ -248,5 +254,17 @@ def read_csv(path: str | os.PathLike) -> IrregularitySample:
         scales.append(_UNITS[unit])
     if names[0] != "s":
         raise TrackError(f"{path}: first column must be 's [m]', found {header[0]!r}")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2) * np.array(scales)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)  # "input contained no data": refused below
+            data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    except ValueError as err:
+        raise TrackError(f"{path}: rows must be {len(names)} comma-separated numbers ({err})") from None
+    if data.shape[0] < 2 or data.shape[1] != len(names):
+        raise TrackError(f"{path}: {data.shape[0]} rows of {data.shape[1] if data.size else 0} columns; expected at "
+                         f"least 2 rows of {len(names)} ({', '.join(header)})")
+    if not np.all(np.isfinite(data)):
+        row = int(np.argwhere(~np.isfinite(data))[0, 0])
+        raise TrackError(f"{path}: data row {row + 1} holds a non-finite value: {data[row].tolist()}")
+    data = data * np.array(scales)
     return IrregularitySample(data[:, 0], {n: data[:, i + 1] for i, n in enumerate(names[1:])}, {"source": str(path)})

@@ -93,6 +93,30 @@ def test_hdf5_round_trip_is_atomic(tmp_path):
     np.testing.assert_array_equal(back.components["gauge"], sample.components["gauge"])
 
 
+def test_drawn_128_bit_seed_round_trips_through_hdf5(tmp_path):
+    # seed=None draws a 128-bit entropy, which HDF5 has no integer type for (issue 16: the README's
+    # `vtcs track irregularity` failed on it); it is stored as digits and read back as the same int
+    sample = ir.generate("china-ballastless", 100.0)
+    assert sample.metadata["seed"] > 2**64
+    sample.to_hdf5(tmp_path / "irr.h5")
+    back = ir.IrregularitySample.from_hdf5(tmp_path / "irr.h5")
+    assert back.metadata["seed"] == sample.metadata["seed"]
+    again = ir.generate("china-ballastless", 100.0, seed=back.metadata["seed"])
+    np.testing.assert_array_equal(again.components["vertical"], sample.components["vertical"])
+
+
+@pytest.mark.parametrize("text, match", [("", "empty file"), ("s [m],vertical [mm]\n", "0 rows"),
+                                         ("s [m],vertical [mm]\n0,1\n1,x\n", "comma-separated numbers"),
+                                         ("s [m],vertical [mm]\n0,1\n1,nan\n", "row 2 holds a non-finite"),
+                                         ("s [m],vertical [mm]\n0,1\n1\n", "comma-separated numbers")])
+def test_broken_csv_is_refused_with_the_file_named(tmp_path, text, match):
+    bad = tmp_path / "irr.csv"
+    bad.write_text(text)
+    with pytest.raises(ValueError, match=match) as err:
+        ir.read_csv(bad)
+    assert str(bad) in str(err.value)
+
+
 def test_bad_requests_are_named():
     spec = ir.spectrum("china-ballastless")
     with pytest.raises(ValueError, match="band"):
