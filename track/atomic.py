@@ -6,10 +6,11 @@ from __future__ import annotations
 import contextlib
 import os
 import tempfile
+import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
-__all__ = ["atomic_path", "atomic_write"]
+__all__ = ["atomic_path", "atomic_write", "set_aside"]
 
 
 def _umask() -> int:
@@ -50,3 +51,18 @@ def atomic_write(path: str | os.PathLike, write: Callable[[Path], None]) -> None
     """Call ``write(tmp)`` and rename ``tmp`` to ``path`` (:func:`atomic_path`); a failed write leaves no file behind."""
     with atomic_path(path) as tmp:
         write(tmp)
+
+
+def set_aside(path: str | os.PathLike, why: str = "stale") -> Path:
+    """Rename the file or folder ``path`` to a free name beside it, ``NAME.<why>-<time>[-k]SUFFIX``,
+    and return the new path: results that can no longer be used are kept, never deleted."""
+    path = Path(path)
+    stamp = time.strftime("%Y%m%dT%H%M%S")
+    suffix = path.suffix if path.is_file() else ""
+    stem = path.name[:-len(suffix)] if suffix else path.name
+    for k in range(1000):
+        target = path.with_name(f"{stem}.{why}-{stamp}{'' if k == 0 else f'-{k}'}{suffix}")
+        if not target.exists():
+            path.rename(target)
+            return target
+    raise FileExistsError(f"{path}: no free name to set it aside ({target} and 999 others exist)")

@@ -5,7 +5,7 @@ import stat
 
 import pytest
 
-from track.atomic import atomic_path, atomic_write
+from track.atomic import atomic_path, atomic_write, set_aside
 
 
 @pytest.mark.parametrize("umask, mode", [(0o022, 0o644), (0o002, 0o664), (0o077, 0o600)])
@@ -31,3 +31,16 @@ def test_failed_write_leaves_the_old_file_and_no_temporary(tmp_path):
             raise RuntimeError("disk gone")
     assert target.read_text() == "old"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["r.txt"]
+
+
+def test_set_aside_keeps_every_copy_under_a_free_name(tmp_path):
+    (tmp_path / "study.h5").write_text("1")
+    first = set_aside(tmp_path / "study.h5")
+    (tmp_path / "study.h5").write_text("2")
+    second = set_aside(tmp_path / "study.h5")      # same second: a counter makes the name free
+    assert first != second and first.suffix == second.suffix == ".h5"
+    assert sorted(p.read_text() for p in tmp_path.iterdir()) == ["1", "2"]
+    (tmp_path / "runs").mkdir()
+    (tmp_path / "runs" / "a.json").write_text("{}")
+    kept = set_aside(tmp_path / "runs")
+    assert (kept / "a.json").is_file() and kept.name.startswith("runs.stale-")

@@ -13,7 +13,7 @@ from ..errors import CaseError
 from .run_case import RunCase, load_run_case
 
 __all__ = ["VariantRun", "build_route_contact", "build_simulation", "contact_model", "finished_run", "run_case_file",
-           "table_cache_folder"]
+           "run_fingerprint", "table_cache_folder"]
 
 KMH = 1 / 3.6
 #: route position [m] of the vehicle centre at the start of a run
@@ -61,9 +61,7 @@ def _vehicle(case: RunCase, out_dir: Path):
     flex = case.vehicle.flexible
     if flex is None:
         return v
-    path = Path(flex.modal_body)
-    if not path.is_absolute():
-        path = out_dir / path
+    path = _modal_body_path(case, out_dir)
     if not path.exists():
         if not flex.build:
             raise FileNotFoundError(f"[vehicle.flexible] modal_body = {flex.modal_body!r}: {path} not found "
@@ -168,27 +166,62 @@ def table_cache_folder(case: RunCase, case_path: Path, override: Path | None = N
     return folder if folder.is_absolute() else Path(case_path).parent / folder
 
 
-def finished_run(target: Path, case: RunCase):
-    """The result in ``target`` if it is a complete run of this very case by this very code, else None.
+def _modal_body_path(case: RunCase, out_dir: Path) -> Path | None:
+    """The modal-body file of a flexible carbody (relative paths are relative to ``out_dir``)."""
+    flex = case.vehicle.flexible
+    if flex is None:
+        return None
+    path = Path(flex.modal_body)
+    return path if path.is_absolute() else out_dir / path
 
-    Complete: status ``"complete"``; the same case: the stored case TOML equals ``case.to_toml()``
-    (variant, distance and every setting); the same code: equal ``vtcs_version`` and git revision
-    (``git describe --dirty``; uncommitted edits of a working tree are not told apart).
+
+def run_fingerprint(case: RunCase, out_dir: Path):
+    """The :class:`~vtcs.results.fingerprint.Fingerprint` of one variant: its resolved case, the code,
+    and the content of every file it reads (vehicle set, modal body, profile files, track parameter
+    file, irregularity file)."""
+    from track.profiles import RAIL_ARCS
+
+    from ..contact.wheel_profiles import WHEEL_PROFILES
+    from ..results.fingerprint import fingerprint
+    from ..vehicle import vehicle_files
+
+    c = case.contact
+    files: dict[str, Path | None] = dict(vehicle_files(case.vehicle.name))
+    files["modal body"] = _modal_body_path(case, out_dir)
+    if c.wheel.upper() not in WHEEL_PROFILES and c.wheel.lower() != "hollow_worn":
+        files["wheel profile"] = Path(c.wheel)
+    if {"UIC60": "60E1"}.get(c.rail.upper(), c.rail.upper()) not in RAIL_ARCS:
+        files["rail profile"] = Path(c.rail)
+    if case.track.name.endswith(".toml"):
+        files["track parameters"] = Path(case.track.name)
+    if case.irregularity.file:
+        files["irregularity file"] = Path(case.irregularity.file)
+    return fingerprint(case.to_toml(), files)
+
+
+def finished_run(target: Path, case: RunCase, out_dir: Path | None = None):
+    """The result in ``target`` and why it is or is not reused: ``(result, [])`` if it is a complete
+    run of this very computation, else ``(None, reasons)``.
+
+    The same computation: status ``"complete"`` and a stored input fingerprint equal to
+    :func:`run_fingerprint` now (resolved case, code, the content of every file it reads);
+    ``out_dir`` (default: the folder of ``target``) resolves a relative modal-body path.
     """
     from ..results import read_attrs
-    from ..results.hdf5 import provenance
+    from ..results.fingerprint import Fingerprint
     from .result import load_result
 
     if not target.is_file():
-        return None
+        return None, [f"{target} does not exist"]
     try:
         attrs = read_attrs(target)
-    except OSError:
-        return None
-    now = provenance("simulation")
-    same = (attrs.get("status") == "complete" and attrs.get("case_toml") == case.to_toml()
-            and all(attrs.get(k) == now[k] for k in ("vtcs_version", "git_describe")))
-    return load_result(target) if same else None
+    except OSError as err:
+        return None, [f"{target} cannot be read ({err})"]
+    if attrs.get("status") != "complete":
+        return None, [f"{target} is not complete (status {attrs.get('status')!r})"]
+    now = run_fingerprint(case, target.parent if out_dir is None else out_dir)
+    changes = now.changes(Fingerprint.from_json(attrs.get("input_fingerprint", "")))
+    return (load_result(target), []) if not changes else (None, changes)
 
 
 def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
@@ -214,7 +247,9 @@ def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
                 raise CaseError(f"--distance {distance_m} m must exceed run.settle_m = {case.run.settle_m} m")
             case = replace(case, run=replace(case.run, distance_m=float(distance_m)))
         target = out_dir / f"{case.name}.h5"
-        done = None if rerun else finished_run(target, case)
+        done, why = (None, ["--rerun"]) if rerun else finished_run(target, case, out_dir)
+        if done is None and progress and target.exists():
+            print(f"{case.name}: {target} not reused: {'; '.join(why)}", file=sys.stderr)
         if done is not None:
             if progress:
                 print(f"{case.name}: {target} is a complete run of this case; reused (--rerun runs it again)",
@@ -222,7 +257,9 @@ def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
             runs.append(VariantRun(case, done, float(done.attrs["equivalent_conicity_3mm"]), target))
             continue
         sim, conicity = build_simulation(case, out_dir, table_cache_folder(case, path, table_cache))
-        attrs = {"variant": case.name, "equivalent_conicity_3mm": conicity}
+        # after the build: a modal body built by it is an input of the run like a given one
+        attrs = {"variant": case.name, "equivalent_conicity_3mm": conicity,
+                 "input_fingerprint": run_fingerprint(case, out_dir).to_json()}
         if sim.route_contact is not None:
             rc = sim.route_contact
             attrs.update(route_stations=int(rc.stations.size), route_tables=len(rc.tables),

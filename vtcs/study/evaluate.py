@@ -27,8 +27,17 @@ class PointTask:
     speeds_ms: tuple[float, ...] = ()
 
 
-@functools.lru_cache(maxsize=8)
 def _vehicle(source: str, base: tuple[tuple[str, float], ...]):
+    """The study's base vehicle, loaded once per process and content of its files (an edited file is
+    read again, not served from the cache)."""
+    from ..results.fingerprint import file_digest
+    from ..vehicle import vehicle_files
+
+    return _loaded_vehicle(source, base, tuple(file_digest(f) for f in vehicle_files(source).values()))
+
+
+@functools.lru_cache(maxsize=8)
+def _loaded_vehicle(source: str, base: tuple[tuple[str, float], ...], _digests: tuple[str, ...]):
     from ..vehicle import load_vehicle
 
     v = load_vehicle(source)

@@ -3,17 +3,20 @@
 from __future__ import annotations
 
 import json
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from track.atomic import set_aside
+
 from .evaluate import evaluate_point, tasks_for
 from .executors import EXECUTORS
 from .points import design_points
 from .spec import StudySpec
-from .store import read_points, settings_hash, write_points
+from .store import read_points, study_fingerprint, write_points
 
 __all__ = ["StudyResult", "run_study"]
 
@@ -100,8 +103,12 @@ def run_study(spec: StudySpec, out_dir: str | Path, executor: str = "process", w
     path = Path(out_dir) / "study.h5"
     points = design_points(spec)
     tasks = tasks_for(spec, points)
-    hash_ = settings_hash(tasks[0])
-    records = read_points(path, hash_)
+    inputs = study_fingerprint(tasks[0])
+    records, stale = read_points(path, inputs)
+    if stale:      # computed from other inputs: kept beside, never mixed in
+        kept = set_aside(path)
+        print(f"{path}: not reused ({'; '.join(stale)}); moved to {kept.name}, all points run again",
+              file=sys.stderr)
     series = {p.key: p.series for p in points}
     series.update({k: json.loads(k)["series"] for k in records if k not in series})
     todo = [t for t in tasks if t.key not in records]
@@ -118,11 +125,11 @@ def run_study(spec: StudySpec, out_dir: str | Path, executor: str = "process", w
             if bar:
                 bar.update()
             if time.monotonic() - last > flush_seconds:
-                write_points(path, records, series, toml, hash_, spec.study.analysis)
+                write_points(path, records, series, toml, inputs, spec.study.analysis)
                 last = time.monotonic()
     finally:
         if bar:
             bar.close()
         if todo:
-            write_points(path, records, series, toml, hash_, spec.study.analysis)
+            write_points(path, records, series, toml, inputs, spec.study.analysis)
     return StudyResult(spec, records, series, path, len(todo))

@@ -1,7 +1,7 @@
 """The HDF5 study file: every finished point, rewritten atomically as the study runs.
 
 Layout (docs/results-format.md): root provenance attributes (``kind = "study"``,
-``case_toml`` = the study file) plus ``settings_hash``; group ``points`` with one
+``case_toml`` = the study file) plus ``input_fingerprint`` (:func:`study_fingerprint`); group ``points`` with one
 row per finished point: ``key``, ``series``, ``status``, ``error`` (strings) and the
 analysis outputs (``speed`` [m/s], ``frequency`` [Hz], ``mode`` for SBP studies;
 ``min_damping_ratio`` [-] and ``frequency`` [Hz] per speed for root-locus studies).
@@ -9,7 +9,6 @@ analysis outputs (``speed`` [m/s], ``frequency`` [Hz], ``mode`` for SBP studies;
 
 from __future__ import annotations
 
-import hashlib
 import json
 from pathlib import Path
 
@@ -17,45 +16,56 @@ import numpy as np
 
 from ..errors import CaseError
 
-__all__ = ["read_points", "settings_hash", "write_points"]
+__all__ = ["read_points", "study_fingerprint", "write_points"]
 
 
-def settings_hash(task) -> str:
-    """Hash of what makes two points comparable: vehicle, base overrides, analysis settings."""
-    blob = json.dumps({"vehicle": task.vehicle, "base": task.base, "analysis": task.analysis,
-                       "range": task.range_ms, "method": task.method, "tol": task.tol_ms,
-                       "speeds": task.speeds_ms}, sort_keys=True)
-    return hashlib.sha256(blob.encode()).hexdigest()[:16]
+def study_fingerprint(task):
+    """The :class:`~vtcs.results.fingerprint.Fingerprint` that makes two points comparable: the
+    analysis settings, the base overrides, the code and the content of the vehicle's files."""
+    from ..results.fingerprint import fingerprint
+    from ..vehicle import vehicle_files
+
+    settings = json.dumps({"vehicle": task.vehicle, "base": task.base, "analysis": task.analysis,
+                           "range": task.range_ms, "method": task.method, "tol": task.tol_ms,
+                           "speeds": task.speeds_ms}, sort_keys=True)
+    return fingerprint(settings, vehicle_files(task.vehicle))
 
 
-def read_points(path: Path, expected_hash: str) -> dict[str, dict]:
-    """Finished points of an existing study file (empty if there is none)."""
+def read_points(path: Path, expected) -> tuple[dict[str, dict], list[str]]:
+    """Finished points of an existing study file and why they cannot be used: ``(records, [])`` when the
+    file was computed from the inputs ``expected`` (a Fingerprint) describes, ``({}, reasons)`` when
+    not (``({}, [])`` when there is no file)."""
     import h5py
 
+    from ..results.fingerprint import Fingerprint
+
     if not path.exists():
-        return {}
-    with h5py.File(path, "r") as h5:
-        found = h5.attrs.get("settings_hash", "")
-        if found != expected_hash:
-            raise CaseError(f"{path}: computed with other vehicle or analysis settings (hash {found} != "
-                            f"{expected_hash}); choose another output folder or delete the file")
-        g = h5["points"]
-        keys = [k.decode() for k in g["key"][()]]
-        records: dict[str, dict] = {}
-        for i, key in enumerate(keys):
-            rec = {}
-            for name, ds in g.items():
-                if name in ("key", "series"):
-                    continue
-                v = ds[i]
-                rec[name] = v.decode() if isinstance(v, bytes) else (v.tolist() if isinstance(v, np.ndarray)
-                                                                      else v.item())
-            records[key] = rec
-    return records
+        return {}, []
+    try:
+        with h5py.File(path, "r") as h5:
+            changes = expected.changes(Fingerprint.from_json(h5.attrs.get("input_fingerprint", "")))
+            if changes:
+                return {}, changes
+            g = h5["points"]
+            keys = [k.decode() for k in g["key"][()]]
+            records: dict[str, dict] = {}
+            for i, key in enumerate(keys):
+                rec = {}
+                for name, ds in g.items():
+                    if name in ("key", "series"):
+                        continue
+                    v = ds[i]
+                    rec[name] = v.decode() if isinstance(v, bytes) else (v.tolist() if isinstance(v, np.ndarray)
+                                                                          else v.item())
+                records[key] = rec
+    except (OSError, KeyError, ValueError) as err:
+        raise CaseError(f"{path}: not a readable study file ({err}); move it away or choose another output "
+                        f"folder") from None
+    return records, []
 
 
 def write_points(path: Path, records: dict[str, dict], series: dict[str, str], study_toml: str,
-                 hash_: str, analysis: str) -> None:
+                 inputs, analysis: str) -> None:
     """Rewrite the study file with all finished ``records`` (atomically)."""
     import h5py
 
@@ -64,7 +74,7 @@ def write_points(path: Path, records: dict[str, dict], series: dict[str, str], s
     keys = list(records)
     with atomic_output(path) as tmp, h5py.File(tmp, "w") as h5:
         write_metadata(h5, "study", study_toml)
-        h5.attrs["settings_hash"] = hash_
+        h5.attrs["input_fingerprint"] = inputs.to_json()
         h5.attrs["analysis"] = analysis
         g = h5.create_group("points")
         strings = {"key": keys, "series": [series[k] for k in keys],

@@ -11,7 +11,7 @@ from ..case import read_toml
 from ..errors import ModelError
 from .model import Vehicle
 
-__all__ = ["load_vehicle", "shipped_vehicles", "read_parameter_file"]
+__all__ = ["load_vehicle", "read_parameter_file", "shipped_vehicles", "vehicle_files", "vehicle_folder"]
 
 
 def shipped_vehicles() -> list[str]:
@@ -31,6 +31,43 @@ def read_parameter_file(path: Path, name: str) -> ParameterSet:
                                   meta.get("source", ""), where=f"{path}: ")
 
 
+def vehicle_folder(name_or_path: str | Path) -> Path:
+    """The folder a vehicle name or path stands for (see :func:`load_vehicle`).
+
+    ``"vehicles/NAME"`` is always the shipped set; a bare shipped name that is also a folder in
+    the current directory is refused as ambiguous (the folder silently shadowed the set before);
+    any other existing folder is a user's set.
+    """
+    text = str(name_or_path)
+    path = Path(text)
+    shipped = shipped_vehicles()
+    short = text.removeprefix("vehicles/")
+    if text.startswith("vehicles/") and short in shipped:
+        path = None                                  # the documented spelling of a shipped set
+    elif path.is_dir():
+        if isinstance(name_or_path, str) and text in shipped:
+            raise ModelError(f"vehicle {text!r} names both the shipped set and the folder {path.resolve()}; write "
+                             f"'vehicles/{text}' for the shipped set or './{text}' for the folder")
+    elif short in shipped:
+        path = None
+    else:
+        raise ModelError(f"vehicle {text!r}: neither a directory with parameters.toml and topology.toml nor a "
+                         f"shipped set ({', '.join(shipped)})" + did_you_mean(short, shipped))
+    if path is None:
+        path = Path(str(resources.files("vtcs") / "data" / "vehicles" / short))
+    for f in ("parameters.toml", "topology.toml"):
+        if not (path / f).is_file():
+            raise FileNotFoundError(f"vehicle {text!r}: {path / f} not found")
+    return path
+
+
+def vehicle_files(name_or_path: str | Path) -> dict[str, Path]:
+    """The files a vehicle is read from, by role (``"vehicle parameters.toml"``, ...), for
+    result fingerprints (:mod:`vtcs.results.fingerprint`)."""
+    folder = vehicle_folder(name_or_path)
+    return {f"vehicle {f}": folder / f for f in ("parameters.toml", "topology.toml")}
+
+
 def load_vehicle(name_or_path: str | Path) -> Vehicle:
     """Load a vehicle.
 
@@ -45,18 +82,7 @@ def load_vehicle(name_or_path: str | Path) -> Vehicle:
     -------
     Vehicle
     """
-    text = str(name_or_path)
-    path = Path(text)
-    if not path.is_dir():
-        short = text.removeprefix("vehicles/")
-        shipped = shipped_vehicles()
-        if short not in shipped:
-            raise ModelError(f"vehicle {text!r}: neither a directory with parameters.toml and topology.toml nor a "
-                             f"shipped set ({', '.join(shipped)})" + did_you_mean(short, shipped))
-        path = Path(str(resources.files("vtcs") / "data" / "vehicles" / short))
-    for f in ("parameters.toml", "topology.toml"):
-        if not (path / f).is_file():
-            raise FileNotFoundError(f"vehicle {text!r}: {path / f} not found")
+    path = vehicle_folder(name_or_path)
     params = read_parameter_file(path / "parameters.toml", path.name)
     topology = read_toml(path / "topology.toml")
     name = topology.get("vehicle", {}).get("name", path.name)

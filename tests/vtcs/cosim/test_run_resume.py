@@ -53,3 +53,64 @@ def test_complete_variants_are_reused_and_changed_or_unfinished_ones_rerun(tmp_p
     rerun = run_case_file(case, out, progress=False, rerun=True)
     assert all(r.result.status == "complete" and r.path.stat().st_mtime_ns > mtimes[r.case.name] for r in rerun)
     assert [r.result.time.size for r in rerun] == [r.result.time.size for r in reused]
+
+
+STALE = """
+[run]
+speed_kmh = 300.0
+distance_m = 30.0
+settle_m = 10.0
+"""
+
+
+@pytest.mark.slow
+def test_a_result_is_not_reused_after_a_file_it_read_changed(tmp_path, capsys, rigid_car_case):
+    # issue 19: the reuse key was the vehicle's name; a user's vehicle folder edited in place (carbody
+    # mass 28 -> 80 t) must run again, and the log must say which file changed
+    import shutil
+
+    from vtcs.vehicle import vehicle_folder
+
+    car = tmp_path / "my_trailer"
+    shutil.copytree(vehicle_folder("crh_trailer"), car)
+    case = tmp_path / "case.toml"
+    case.write_text(rigid_car_case("stale probe", STALE).replace('name = "crh_trailer"', f'name = "{car}"'))
+    out = tmp_path / "out"
+    first = run_case_file(case, out, progress=False)[0]
+    created = read_attrs(first.path)["created"]
+    assert read_attrs(first.path)["input_fingerprint"]
+
+    params = car / "parameters.toml"
+    text = params.read_text()
+    head, tail = text.split('[parameters."c.mass"]', 1)
+    old = tail.split("value = ", 1)[1].split("\n", 1)[0]
+    params.write_text(head + '[parameters."c.mass"]' + tail.replace(f"value = {old}", "value = 80000.0", 1))
+    capsys.readouterr()
+    second = run_case_file(case, out)[0]
+    err = capsys.readouterr().err
+    assert "not reused: the vehicle parameters.toml changed" in err and str(params) in err
+    assert read_attrs(second.path)["created"] >= created
+    assert second.result.attrs["input_fingerprint"] != first.result.attrs["input_fingerprint"]
+
+    capsys.readouterr()
+    third = run_case_file(case, out)[0]                       # unchanged since: reused
+    assert "is a complete run of this case; reused" in capsys.readouterr().err
+    assert read_attrs(third.path)["created"] == read_attrs(second.path)["created"]
+
+
+def test_the_fingerprint_names_each_changed_input(tmp_path):
+    from vtcs.results.fingerprint import MISSING, Fingerprint, fingerprint
+
+    f = tmp_path / "irr.csv"
+    f.write_text("s [m],vertical [mm]\n0,0\n1,1\n")
+    a = fingerprint("case = 1", {"irregularity file": f, "modal body": tmp_path / "none.h5"})
+    assert a.parts["modal body"] == MISSING
+    assert Fingerprint.from_json(a.to_json()) == a and a.changes(Fingerprint.from_json(a.to_json())) == []
+    f.write_text("s [m],vertical [mm]\n0,0\n1,2\n")
+    b = fingerprint("case = 2", {"irregularity file": f})
+    assert b.changes(a) == ["the case settings changed", f"the irregularity file changed ({f})",
+                            f"the modal body is no longer an input ({tmp_path / 'none.h5'})"]
+    assert b.digest != a.digest
+    for junk in ("", "{}", "[1]", '{"parts": {"case": 3}}', b"\x80\x04pickle"):
+        assert Fingerprint.from_json(junk) is None
+    assert a.changes(None) == ["the stored result records no input fingerprint"]

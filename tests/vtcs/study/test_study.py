@@ -96,11 +96,39 @@ def test_interrupted_study_keeps_finished_points(tmp_path, monkeypatch):
     assert resumed.computed == 4 and len(resumed.records) == 6
 
 
-def test_changed_settings_are_refused(tmp_path):
-    run_study(study(tmp_path), tmp_path / "out", executor="serial", progress=False)
+def test_changed_settings_run_again_and_the_old_file_is_kept(tmp_path, capsys):
+    first = run_study(study(tmp_path), tmp_path / "out", executor="serial", progress=False)
     changed = study(tmp_path, text=STUDY.replace("tol_kmh = 0.01", "tol_kmh = 0.1"))
-    with pytest.raises(CaseError, match="other vehicle or analysis settings"):
-        run_study(changed, tmp_path / "out", executor="serial", progress=False)
+    capsys.readouterr()
+    again = run_study(changed, tmp_path / "out", executor="serial", progress=False)
+    assert again.computed == 6
+    assert "not reused (the case settings changed)" in capsys.readouterr().err
+    kept = list((tmp_path / "out").glob("study.stale-*.h5"))
+    assert len(kept) == 1 and "tol_kmh = 0.01" in read_attrs(kept[0])["case_toml"] and first.computed == 6
+    assert "tol_kmh = 0.1" in read_attrs(again.path)["case_toml"]
+
+
+def test_a_vehicle_file_edited_in_place_is_not_reused(tmp_path, capsys):
+    # issue 19 probe: a value in the study's own vehicle folder changed (there: the carbody mass) and
+    # `vtcs study` reused every point (the key hashed the vehicle's name); now it runs them again
+    import shutil
+
+    from vtcs.vehicle import vehicle_folder
+
+    shutil.copytree(vehicle_folder("single_wheelset"), tmp_path / "ws")
+    text = STUDY.replace('name = "single_wheelset"', 'name = "ws"')
+    first = run_study(study(tmp_path, text=text), tmp_path / "out", executor="serial", progress=False)
+    params = tmp_path / "ws" / "parameters.toml"
+    body = params.read_text()
+    head, tail = body.split("[parameters.k_y]", 1)
+    value = tail.split("value = ", 1)[1].split("\n", 1)[0]
+    params.write_text(head + "[parameters.k_y]" + tail.replace(f"value = {value}", f"value = {2 * float(value)}", 1))
+    capsys.readouterr()
+    second = run_study(study(tmp_path, text=text), tmp_path / "out", executor="serial", progress=False)
+    err = capsys.readouterr().err
+    assert second.computed == 6 and "the vehicle parameters.toml changed" in err and str(params) in err
+    assert second.records != first.records
+    assert run_study(study(tmp_path, text=text), tmp_path / "out", executor="serial", progress=False).computed == 0
 
 
 def test_points_without_sbp_are_recorded_not_raised(tmp_path):

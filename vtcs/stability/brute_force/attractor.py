@@ -18,6 +18,8 @@ __all__ = ["ATTRACTOR_KINDS", "Attractor", "AttractorSettings", "find_attractor"
 
 #: kinds of attractor; "transient": max_time was reached before any criterion was met
 ATTRACTOR_KINDS = ("stationary", "periodic", "quasi_periodic", "irregular", "transient")
+#: array fields of :class:`Attractor` (stored as nested lists by :meth:`Attractor.to_dict`)
+_ARRAY_FIELDS = ("final_state", "amplitude", "section", "spectral_lines")
 
 
 @dataclass(frozen=True)
@@ -169,6 +171,43 @@ class Attractor:
     def oscillating(self) -> bool:
         """Not stationary (periodic, quasi-periodic, irregular or still transient)."""
         return self.kind != "stationary"
+
+    def to_dict(self) -> dict:
+        """Plain JSON-serialisable data (numbers, strings, nested lists): a resume file holds data,
+        never code (:meth:`from_dict` reads it back exactly: float64 values round-trip)."""
+        out = {}
+        for name in self.__dataclass_fields__:
+            v = getattr(self, name)
+            out[name] = (np.asarray(v, dtype=float).tolist() if name in _ARRAY_FIELDS else list(v) if name == "outputs"
+                         else v if isinstance(v, str | bool) else int(v) if name == "maxima_per_period" else float(v))
+        return out
+
+    @classmethod
+    def from_dict(cls, data: dict, where: str = "attractor") -> Attractor:
+        """The attractor of :meth:`to_dict`; anything else raises :class:`~vtcs.errors.StabilityError`
+        naming ``where`` and the field."""
+        if not isinstance(data, dict) or set(data) != set(cls.__dataclass_fields__):
+            got = sorted(data) if isinstance(data, dict) else type(data).__name__
+            raise StabilityError(f"{where}: expected the fields {sorted(cls.__dataclass_fields__)}, got {got}")
+        if data["kind"] not in ATTRACTOR_KINDS or not isinstance(data["reason"], str) or not isinstance(
+                data["reached"], bool):
+            raise StabilityError(f"{where}: kind = {data['kind']!r}, reached = {data['reached']!r}: expected one of "
+                                 f"{ATTRACTOR_KINDS} and a bool")
+        try:
+            values = {k: np.array(data[k], dtype=float) for k in _ARRAY_FIELDS}
+            values["section"] = values["section"].reshape(-1, len(data["outputs"])) if values["section"].size else \
+                np.zeros((0, 0))
+            values["outputs"] = tuple(int(i) for i in data["outputs"])
+            scalars = {k: float(data[k]) for k in ("parameter", "t_end", "period", "frequency", "line_fraction",
+                                                     "lyapunov")}
+            mpp = int(data["maxima_per_period"])
+        except (TypeError, ValueError) as err:
+            raise StabilityError(f"{where}: {err}") from None
+        if values["final_state"].ndim != 1 or values["amplitude"].shape != (len(values["outputs"]),):
+            raise StabilityError(f"{where}: final_state {values['final_state'].shape}, amplitude "
+                                 f"{values['amplitude'].shape} for {len(values['outputs'])} outputs")
+        return cls(data["kind"], reached=data["reached"], reason=data["reason"], maxima_per_period=mpp,
+                   **scalars, **values)
 
     def __str__(self) -> str:
         amp = ", ".join(f"{a:.4g}" for a in self.amplitude)

@@ -34,7 +34,6 @@ Example (units in the key names; km/h and mm at this user-facing edge)::
 
 from __future__ import annotations
 
-import hashlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -145,7 +144,7 @@ class BruteForceSpec:
     """Runs after a single lateral span (paper 003) at ``speeds`` speeds, per amplitude, and
     sweeps down (from the largest amplitude) / up (from the smallest) carrying the state;
     ``integrator`` chooses the integrator implementation (:class:`~vtcs.stability.brute_force.
-    AttractorSettings`), not the method, so it is not part of :meth:`BifurcationCase.settings_hash`."""
+    AttractorSettings`), not the method, so it is not part of :meth:`BifurcationCase.inputs`."""
 
     speed_min_kmh: float
     speed_max_kmh: float
@@ -221,9 +220,13 @@ class BifurcationCase:
 
         return tomli_w.dumps(to_table(self))
 
-    def settings_hash(self, variant: VariantSpec) -> str:
-        """What makes stored runs of ``variant`` reusable: vehicle, contact, variant, brute force."""
+    def inputs(self, variant: VariantSpec):
+        """The :class:`~vtcs.results.fingerprint.Fingerprint` that makes stored runs of ``variant``
+        reusable: vehicle (its files' content), contact, variant, brute force, and the code."""
         import json
+
+        from ...results.fingerprint import fingerprint
+        from ...vehicle import vehicle_files
 
         bf = to_table(self.brute_force) if self.brute_force else None
         if bf:
@@ -232,8 +235,7 @@ class BifurcationCase:
                  "brute_force": bf}
         if self.drop_elements:
             table["drop"] = self.drop_elements
-        blob = json.dumps(table, sort_keys=True)
-        return hashlib.sha256(blob.encode()).hexdigest()[:16]
+        return fingerprint(json.dumps(table, sort_keys=True), vehicle_files(self.vehicle))
 
 
 def load_bifurcation_case(path: str | Path) -> BifurcationCase:

@@ -12,14 +12,14 @@ from __future__ import annotations
 
 import functools
 import json
-import pickle
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from track.atomic import atomic_write
+from track.atomic import atomic_write, set_aside
 
 from ...errors import StabilityError
 
@@ -124,6 +124,54 @@ def _job_name(job) -> str:
     return f"{kind}_{a * 1e3:g}mm" + ("" if v is None else f"_{v / KMH:.6g}kmh")
 
 
+#: format tag of a brute-force job file
+JOB_FORMAT = "vtcs-bifurcation-job-1"
+
+
+def _store_job(path: Path, inputs, job, attractors) -> None:
+    """One finished job as JSON (data only: a file received from someone else cannot run code)."""
+    blob = {"format": JOB_FORMAT, "inputs": inputs.digest, "job": _job_name(job),
+            "attractors": [a.to_dict() for a in attractors]}
+    atomic_write(path, lambda tmp: tmp.write_text(json.dumps(blob)))
+
+
+def _stored_jobs(folder: Path, inputs, jobs, variant: str, progress: bool) -> dict:
+    """Finished jobs in ``folder`` computed from ``inputs`` (a Fingerprint). A folder of other inputs
+    is moved aside whole (``<folder>.stale-<time>``; nothing is deleted) and the log says why; a job
+    file that is damaged, of another format or of other inputs is computed again."""
+    from ..brute_force import Attractor
+
+    tag = folder / "inputs.json"
+    if folder.is_dir() and any(folder.iterdir()):
+        from ...results.fingerprint import Fingerprint
+
+        stored = Fingerprint.from_json(tag.read_text()) if tag.is_file() else None
+        changes = inputs.changes(stored)
+        if changes:
+            kept = set_aside(folder)
+            print(f"  {variant}: stored runs in {folder} not reused ({'; '.join(changes)}); moved to {kept.name}",
+                  file=sys.stderr, flush=True)
+    folder.mkdir(parents=True, exist_ok=True)
+    atomic_write(tag, lambda tmp: tmp.write_text(inputs.to_json()))
+    done, rejected = {}, []
+    for job in jobs:
+        f = folder / f"{_job_name(job)}.json"
+        if not f.is_file():
+            continue
+        try:
+            blob = json.loads(f.read_text())
+            if not (isinstance(blob, dict) and blob.get("format") == JOB_FORMAT and blob.get("inputs") == inputs.digest
+                    and blob.get("job") == _job_name(job) and isinstance(blob.get("attractors"), list)):
+                raise StabilityError("another format, job or inputs")
+            done[job] = [Attractor.from_dict(a, f"{f}: attractors[{i}]") for i, a in enumerate(blob["attractors"])]
+        except (OSError, UnicodeDecodeError, ValueError) as err:    # JSON and StabilityError are ValueErrors
+            rejected.append(f"{f.name} ({err})")
+    if rejected and progress:
+        print(f"  {variant}: {len(rejected)} stored run(s) computed again: {'; '.join(rejected)}", file=sys.stderr,
+              flush=True)
+    return done
+
+
 def _brute_force(case, variant, model, folder: Path, executor: str, workers, scheduler, progress):
     """All brute-force jobs of a variant, reusing runs stored in ``folder``; returns series and count."""
     from ...study.executors import EXECUTORS
@@ -137,25 +185,15 @@ def _brute_force(case, variant, model, folder: Path, executor: str, workers, sch
             for s in bf.sweeps if s != "independent"]
     if "independent" in bf.sweeps:
         jobs += [("independent", a, v) for a in amplitudes for v in speeds]
-    folder.mkdir(parents=True, exist_ok=True)
-    tag = folder / "settings_hash"
-    hash_ = case.settings_hash(variant)
-    if tag.exists() and tag.read_text() != hash_:
-        raise StabilityError(f"{folder}: runs of other settings (hash {tag.read_text()} != {hash_}); choose "
-                             f"another output folder or delete {folder}")
-    atomic_write(tag, lambda tmp: tmp.write_text(hash_))
-    done = {}
-    for job in jobs:
-        f = folder / f"{_job_name(job)}.pkl"
-        if f.exists():
-            done[job] = pickle.loads(f.read_bytes())
+    inputs = case.inputs(variant)
+    done = _stored_jobs(folder, inputs, jobs, variant.name, progress)
     todo = [j for j in jobs if j not in done]
     settings = attractor_settings(model, period_guess=bf.period_guess_s, max_time=bf.max_time_s,
                                   integrator=bf.integrator)
     fn = functools.partial(_run_job, model, settings, speeds, bf.wavelength_m)
     for k, (job, res) in enumerate(EXECUTORS[executor](fn, todo, workers, scheduler), 1):
         done[job] = res
-        atomic_write(folder / f"{_job_name(job)}.pkl", lambda tmp, res=res: tmp.write_bytes(pickle.dumps(res)))
+        _store_job(folder / f"{_job_name(job)}.json", inputs, job, res)
         if progress:
             print(f"  {variant.name}: {k}/{len(todo)} jobs ({_job_name(job)})", flush=True)
     series = [AttractorSeries(f"sweep {s} from {a * 1e3:g} mm", done[(s, a, None)], "carried state")
@@ -222,7 +260,8 @@ def run_bifurcation_case(case, out_dir, executor: str = "process", workers: int 
                          progress: bool = True) -> list[VariantResult]:
     """Run every variant of ``case`` into ``out_dir``: ``VARIANT.h5`` (kind ``bifurcation``),
     ``VARIANT.png`` (paper-003 style), ``VARIANT.json`` (numbers, timings); brute-force runs are
-    kept in ``out_dir/runs/VARIANT`` and reused when the command is repeated (resume)."""
+    kept in ``out_dir/runs/VARIANT`` (one JSON file per job) and reused when the command is repeated with
+    the same inputs (resume; :meth:`.case.BifurcationCase.inputs`)."""
     from ...study.executors import EXECUTORS
     from ..brute_force import BifurcationDiagram
     from .figures import paper003_figure

@@ -8,6 +8,7 @@ import pytest
 
 from vtcs.cli import main
 from vtcs.errors import CaseError
+from vtcs.stability.brute_force import ATTRACTOR_KINDS
 from vtcs.stability.vehicle_nonlinear import NonSmoothContactError
 from vtcs.stability.vehicle_nonlinear.case import load_bifurcation_case
 
@@ -56,12 +57,12 @@ def test_misspelt_key_and_choice_get_did_you_mean(tmp_path):
         load_bifurcation_case(_case(tmp_path, BASE.format(model="conical") + BRUTE + 'integrator = "scpy"\n'))
 
 
-def test_integrator_key_does_not_change_the_settings_hash(tmp_path):
+def test_integrator_key_does_not_change_the_inputs(tmp_path):
     """Stored runs stay reusable across integrators (same method and tolerances)."""
     a = load_bifurcation_case(_case(tmp_path, BASE.format(model="conical") + BRUTE))
     b = load_bifurcation_case(_case(tmp_path, BASE.format(model="conical") + BRUTE + 'integrator = "scipy"\n'))
     assert b.brute_force.integrator == "scipy" and a.brute_force.integrator == "auto"
-    assert a.settings_hash(a.variants[0]) == b.settings_hash(b.variants[0])
+    assert a.inputs(a.variants[0]) == b.inputs(b.variants[0])
 
 
 def test_contact_lengths_are_mm_as_in_run_cases(tmp_path):
@@ -118,5 +119,53 @@ def test_tiny_case_runs_writes_hdf5_and_resumes(tmp_path, capsys):
     assert main(["bifurcation", str(case), "-o", str(out), "--executor", "serial", "--quiet"]) == 0
     assert "(0 jobs computed)" in capsys.readouterr().out
     case.write_text(case.read_text().replace("speeds = 2", "speeds = 3"))
-    assert main(["bifurcation", str(case), "-o", str(out), "--executor", "serial", "--quiet"]) == 2
-    assert "runs of other settings" in capsys.readouterr().err
+    assert main(["bifurcation", str(case), "-o", str(out), "--executor", "serial", "--quiet"]) == 0
+    out_err = capsys.readouterr()
+    assert "not reused (the case settings changed)" in out_err.err and "(3 jobs computed)" in out_err.out
+    assert len(list((out / "runs").glob("linear.stale-*/*.json"))) == 3     # kept aside: 2 jobs + inputs
+
+
+class _Marker:
+    """Unpickling this object creates a file: proof that a pickle was loaded."""
+
+    def __init__(self, path):
+        self.path = path
+
+    def __reduce__(self):
+        return (Path.touch, (Path(self.path),))
+
+
+@pytest.mark.slow
+def test_stored_runs_are_data_keyed_on_file_contents(tmp_path, capsys):
+    # issue 19 probes: (1) a .pkl planted in the output folder ran code when the run resumed; (2) a
+    # vehicle file edited in place (yaw damper) kept the old runs because the key hashed its name
+    import pickle
+    import shutil
+
+    from vtcs.vehicle import vehicle_folder
+
+    shutil.copytree(vehicle_folder("railhunt17"), tmp_path / "car")
+    case = _case(tmp_path, BASE.format(model="conical").replace('"railhunt17"', f'"{tmp_path / "car"}"') + BRUTE)
+    out = tmp_path / "out"
+    runs = out / "runs" / "linear"
+    runs.mkdir(parents=True)
+    marker = tmp_path / "code_ran"
+    for name in ("independent_8mm_200kmh.pkl", "independent_8mm_200kmh.json"):
+        (runs / name).write_bytes(pickle.dumps(_Marker(marker)))
+    assert main(["bifurcation", str(case), "-o", str(out), "--executor", "serial", "--quiet"]) == 0
+    assert "(2 jobs computed)" in capsys.readouterr().out and not marker.exists()
+    stored = json.loads((runs / "independent_8mm_200kmh.json").read_text())
+    assert stored["format"] == "vtcs-bifurcation-job-1" and stored["attractors"][0]["kind"] in ATTRACTOR_KINDS
+    assert list((out / "runs").glob("linear.stale-*/independent_8mm_200kmh.pkl"))   # moved aside, not loaded
+
+    (runs / "independent_8mm_300kmh.json").write_text('{"format": "vtcs-bifurcation-job-1", "attr')  # torn file
+    assert main(["bifurcation", str(case), "-o", str(out), "--executor", "serial"]) == 0
+    cap = capsys.readouterr()
+    assert "(1 jobs computed)" in cap.out and "1 stored run(s) computed again: independent_8mm_300kmh.json" in cap.err
+
+    params = tmp_path / "car" / "parameters.toml"
+    params.write_text(params.read_text() + "\n")   # any edit of a file read is another input
+    assert main(["bifurcation", str(case), "-o", str(out), "--executor", "serial"]) == 0
+    cap = capsys.readouterr()
+    assert "(2 jobs computed)" in cap.out and "the vehicle parameters.toml changed" in cap.err
+    assert not marker.exists()
