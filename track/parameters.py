@@ -25,6 +25,8 @@ import math
 from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass, field, replace
 
+from .units import parse_unit
+
 __all__ = ["Bounds", "Parameter", "ParameterError", "ParameterSet", "did_you_mean"]
 
 
@@ -52,6 +54,8 @@ class Bounds:
     @classmethod
     def parse(cls, text: str, where: str = "bounds") -> Bounds:
         """Parse interval notation such as ``"(0, inf)"`` or ``"[0, 1]"``."""
+        if not isinstance(text, str):
+            raise ParameterError(f"{where} = {text!r}: expected a string in interval notation like '(0, inf)'")
         s = text.strip()
         if len(s) < 5 or s[0] not in "([" or s[-1] not in ")]" or "," not in s:
             raise ParameterError(f"{where} = {text!r}: expected interval notation like '(0, inf)' or '[0, 1]'")
@@ -63,6 +67,10 @@ class Bounds:
         if lower > upper:
             raise ParameterError(f"{where} = {text!r}: lower end is above upper end")
         return cls(lower, upper, s[0] == "(", s[-1] == ")")
+
+    def scaled(self, factor: float) -> Bounds:
+        """The interval with both ends multiplied by ``factor`` > 0 (a unit conversion)."""
+        return replace(self, lower=self.lower * factor, upper=self.upper * factor)
 
     def contains(self, value: float) -> bool:
         """True if ``value`` lies in the interval."""
@@ -227,8 +235,14 @@ class ParameterSet(Mapping[str, Parameter]):
                 if key not in entry:
                     raise ParameterError(f"{loc}: missing key {key!r}")
             bounds = Bounds.parse(entry["bounds"], f"{loc}.bounds") if "bounds" in entry else Bounds()
-            params.append(Parameter(pname, entry["value"], entry["unit"], bounds,
-                                    entry.get("description", ""), entry.get("source", ""),
+            value, unit, source = entry["value"], parse_unit(entry["unit"], f"{loc}.unit"), entry.get("source", "")
+            unit_text = unit.text
+            if unit.factor != 1.0:   # given in a multiple (kN/mm, t, GPa): stored in SI, the conversion noted
+                if isinstance(value, (int, float)) and not isinstance(value, bool):
+                    source = (f"{source}; " if source else "") + f"given as {value!r} {unit.text}"
+                    value = unit.to_si(float(value))
+                bounds, unit_text = bounds.scaled(unit.factor), unit.si
+            params.append(Parameter(pname, value, unit_text, bounds, entry.get("description", ""), source,
                                     tuple(entry.get("derived_from", ()))))
         return cls(name, params, description, source)
 

@@ -19,9 +19,9 @@ from ..errors import ModelError
 from .bodies import DOF_NAMES, Body, point_jacobian
 from .elements import BumpStop, Damper, ForceElement, LinearWheelRail, MaxwellDamper, SpringDamper
 from .elements.characteristic import Characteristic, blowoff, from_table
-from .expressions import evaluate
+from .expressions import dimension, evaluate
 
-__all__ = ["BuildContext", "ELEMENT_BUILDERS", "build_bodies", "build_elements"]
+__all__ = ["BuildContext", "ELEMENT_BUILDERS", "KEY_DIMENSIONS", "build_bodies", "build_elements"]
 
 _BODY_KEYS = {"name", "kind", "dofs", "mass", "inertia", "position", "modal_body", "modes", "mesh_origin",
               "node_tolerance"}
@@ -29,6 +29,32 @@ _BODY_KEYS = {"name", "kind", "dofs", "mass", "inertia", "position", "modal_body
 MASS_TOLERANCE = 0.05
 _BODY_KINDS = {"wheelset", "bogie", "carbody", "body"}
 _AXES = {"x": 0, "y": 1, "z": 2}
+
+_KG, _M, _N = (1, 0, 0), (0, 1, 0), (1, 1, -2)
+#: the (kg, m, s) dimension each topology key needs; a parameter of another unit is an error
+#: (radians count as 1, so a rotational stiffness is N m, written "N m/rad")
+KEY_DIMENSIONS: dict[str, tuple[int, int, int]] = {
+    "mass": _KG, "inertia": (1, 2, 0), "position": _M, "point": _M, "point1": _M, "point2": _M, "mesh_origin": _M,
+    "k": (1, 0, -2), "c": (1, 0, -1), "k_rot": (1, 2, -2), "c_rot": (1, 2, -1), "k_roll": (1, 2, -2),
+    "k_series": (1, 0, -2), "clearance": _M, "blowoff_force": _N, "c_blowoff": (1, 0, -1), "velocities": (0, 1, -1),
+    "forces": _N, "deflections": _M, "conicity": (0, 0, 0), "r0": _M, "b": _M, "f11": _N, "f22": _N,
+    "f23": (1, 2, -2), "f33": (1, 3, -2), "load": _N, "vertical_stiffness": (1, 0, -2), "E": (1, -1, -2),
+    "nu": (0, 0, 0), "wheel_radius_transverse": _M, "rail_radius_transverse": _M,
+}
+
+
+def _checked(expr, params: ParameterSet, where: str) -> float:
+    """``evaluate`` with the dimension check of :data:`KEY_DIMENSIONS` for the key ``where`` ends in."""
+    value = evaluate(expr, params, where)
+    key = where.rsplit(".", 1)[-1].split("[", 1)[0]
+    need = KEY_DIMENSIONS.get(key)
+    got = dimension(expr, params, where) if need is not None else None
+    if got is not None and got != need:
+        from track.units import si_spelling
+
+        raise ModelError(f"{where} = {expr!r} is in {si_spelling(got)} (from the units of its parameters); "
+                         f"{key} needs {si_spelling(need)}")
+    return value
 
 
 def _check_keys(table: Mapping, allowed: set[str], required: set[str], where: str) -> None:
@@ -50,7 +76,7 @@ def build_bodies(tables: list[Mapping], params: ParameterSet, where: str) -> tup
             raise ModelError(f"{loc}: kind = {kind!r}; expected one of {', '.join(sorted(_BODY_KINDS))}")
         vec = _vector(t.get("inertia", [0.0, 0.0, 0.0]), params, f"{loc}.inertia")
         position = _vector(t["position"], params, f"{loc}.position")
-        mass = evaluate(t["mass"], params, f"{loc}.mass")
+        mass = _checked(t["mass"], params, f"{loc}.mass")
         if "modal_body" in t:
             bodies.append(_flexible_body(t, kind, mass, position, params, loc))
             continue
@@ -89,7 +115,7 @@ def _flexible_body(t: Mapping, kind: str, mass: float, position: np.ndarray, par
 def _vector(value, params: ParameterSet, where: str) -> np.ndarray:
     if not isinstance(value, list) or len(value) != 3:
         raise ModelError(f"{where} = {value!r}: expected a list of three numbers or expressions")
-    return np.array([evaluate(v, params, f"{where}[{j}]") for j, v in enumerate(value)])
+    return np.array([_checked(v, params, f"{where}[{j}]") for j, v in enumerate(value)])
 
 
 @dataclass(frozen=True)
@@ -103,7 +129,7 @@ class BuildContext:
     where: str
 
     def value(self, expr, key: str) -> float:
-        return evaluate(expr, self.params, f"{self.where}.{key}")
+        return _checked(expr, self.params, f"{self.where}.{key}")
 
     def vector(self, value, key: str) -> np.ndarray:
         return _vector(value, self.params, f"{self.where}.{key}")
@@ -317,7 +343,7 @@ def _wheel_rail_linear(spec: Mapping, ctx: BuildContext) -> LinearWheelRail:
     if not 0 <= lam <= 1:
         raise ModelError(f"{ctx.where}.conicity = {lam!r}: must lie in [0, 1]")
     r0, b = _positive(ctx, spec, "r0"), _positive(ctx, spec, "b")
-    spin, grav, gyro = (bool(spec.get(k, False)) for k in ("spin", "gravitational", "gyroscopic"))
+    spin, grav, gyro = (_flag(spec, k, ctx.where) for k in ("spin", "gravitational", "gyroscopic"))
     vertical = bool({"z", "roll"} & set(ws.dofs))
     load = _positive(ctx, spec, "load") if (grav or vertical or spec.get("creep") == "hertz") else 0.0
     (f11, f22, f23, f33), derived = _creep(spec, ctx, r0, load)
@@ -369,10 +395,20 @@ ELEMENT_BUILDERS: dict[str, tuple[Callable[[Mapping, BuildContext], ForceElement
 }
 
 
-def _mirrored(spec: Mapping) -> list[dict]:
+def _flag(spec: Mapping, key: str, where: str) -> bool:
+    """A true/false key (default false); a string such as ``"false"`` is an error, not its truthiness."""
+    value = spec.get(key, False)
+    if not isinstance(value, bool):
+        raise ModelError(f"{where}.{key} = {value!r}: expected true or false (TOML booleans, without quotes)")
+    return value
+
+
+def _mirrored(spec: Mapping, where: str) -> list[dict]:
     """``mirror_y = true`` expands to left (``_L``) and right (``_R``) copies with y negated."""
     spec = dict(spec)
-    if not spec.pop("mirror_y", False):
+    mirror = _flag(spec, "mirror_y", where)
+    spec.pop("mirror_y", None)
+    if not mirror:
         return [spec]
     right = dict(spec)
     for key in ("point", "point1", "point2"):
@@ -394,7 +430,7 @@ def build_elements(tables: list[Mapping], params: ParameterSet, bodies: tuple[Bo
                              + did_you_mean(str(etype), ELEMENT_BUILDERS))
         builder, allowed, required = ELEMENT_BUILDERS[etype]
         _check_keys(t, allowed | {"type", "name"}, required | {"name"}, loc)
-        for spec in _mirrored(t):
+        for spec in _mirrored(t, loc):
             ctx = BuildContext(params, by_name, offsets, n_dof, f"{where}: element {spec['name']}")
             out.append(builder(spec, ctx))
     names = [e.name for e in out]
