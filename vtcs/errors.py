@@ -2,7 +2,7 @@
 
 from track.parameters import ParameterError
 
-__all__ = ["CaseError", "DivergenceError", "ModelError", "ParameterError", "StabilityError"]
+__all__ = ["CaseError", "DerailmentError", "DivergenceError", "ModelError", "ParameterError", "StabilityError"]
 
 
 class CaseError(ValueError):
@@ -19,3 +19,8 @@ class StabilityError(ValueError):
 
 class DivergenceError(RuntimeError):
     """A time integration blew up; the message names time, body and quantity."""
+
+
+class DerailmentError(RuntimeError):
+    """A wheel left the contact table (flange climbed past it, or the table is too narrow for the
+    motion); the message names time, wheelset, side and lateral position."""

@@ -177,7 +177,8 @@ def vehicle_step(vd, st, n_hist, dt, f_ext):
 @njit(cache=True)
 def rigid_track_chunk(vd, st, n_hist, dt, n_steps, decimate, limit, out_x, out_v, out_a, out_s):
     """``n_steps`` vehicle steps with no external force (rigid track, linear contact in
-    ``C`` and ``K``); every ``decimate``-th state goes to the outputs. Returns
+    ``C`` and ``K``); every ``decimate``-th state goes to the outputs, and a diverged one to the
+    row after the last (outputs need ``ceil(n_steps / decimate)`` rows). Returns
     ``(status, steps done, history length)``."""
     x_hist, v_hist, s_hist, a = st[0], st[1], st[2], st[3]
     f0 = np.zeros(x_hist.shape[1])
@@ -186,14 +187,14 @@ def rigid_track_chunk(vd, st, n_hist, dt, n_steps, decimate, limit, out_x, out_v
         vehicle_step(vd, st, n_hist, dt, f0)
         n_hist = min(n_hist + 1, 3)
         status = state_status(x_hist[0], limit)
-        if status != OK:
-            return status, i + 1, n_hist
-        if (i + 1) % decimate == 0:
+        if status != OK or (i + 1) % decimate == 0:   # a diverged state is stored too (next row)
             out_x[row] = x_hist[0]
             out_v[row] = v_hist[0]
             out_a[row] = a
             out_s[row] = s_hist[0]
             row += 1
+        if status != OK:
+            return status, i + 1, n_hist
     return OK, n_steps, n_hist
 
 
@@ -303,7 +304,8 @@ def cosim_chunk(vd, st, n_hist, dt, n_steps, decimate, limit, f_static, ws, cd, 
     kernel data (:mod:`vtcs.cosim.route_contact`; no stations on plain line);
     ``track`` = (n_sub, h, psi, phi, op, minv, f, xv, a, a_prev, geom, started(1,) bool);
     ``irr_data`` = (irr(4, N), s0, ds); ``diag_index`` = columns of Q and penetration in the
-    contact diagnostics.
+    contact diagnostics. Every ``decimate``-th state goes to the outputs, and a diverged one to the
+    row after the last (outputs need ``ceil(n_steps / decimate)`` rows; :func:`.chunk_rows.stored_rows`).
     Returns ``(status, steps done, history length, index of the failing wheelset or -1)``.
     """
     dofs, x_off, z_ref, half_track, s_route, origin = ws
@@ -378,11 +380,18 @@ def cosim_chunk(vd, st, n_hist, dt, n_steps, decimate, limit, f_static, ws, cd, 
         vehicle_step(vd, st, n_hist, dt, f_ext)
         n_hist = min(n_hist + 1, 3)
         status = state_status(x_hist[0], limit)
-        if status != OK:
-            return status, step + 1, n_hist, -1
-        if (step + 1) % decimate == 0:
+        if status != OK or (step + 1) % decimate == 0:
+            # the state of a divergence is stored too, in the next row (off the decimation grid):
+            # the last row of the result is the last state computed
             out_x[row] = x_hist[0]
             out_v[row] = v_hist[0]
             out_a[row] = a
+            if (step + 1) % decimate != 0:
+                for i in range(nw):
+                    out_diag[row, i] = diag_all[i]
+                    out_rail[row, i, 0] = resp[2 * i]
+                    out_rail[row, i, 1] = resp[2 * i + 1]
             row += 1
+        if status != OK:
+            return status, step + 1, n_hist, -1
     return OK, n_steps, n_hist, -1

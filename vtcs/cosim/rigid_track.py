@@ -14,6 +14,7 @@ import numpy as np
 
 from ..errors import DivergenceError
 from . import _kernels
+from .chunk_rows import output_rows, stored_rows
 from .compiled import compile_vehicle
 from .result import SimulationResult
 from .result_file import ResultWriter
@@ -83,12 +84,11 @@ def simulate_rigid_track(vehicle, speed: float, duration: float, dt: float = 1e-
     try:
         while done < total:
             steps = min(chunk, total - done)
-            rows = steps // decimate
+            rows = output_rows(steps, decimate)
             out = [np.zeros((rows, n)) for _ in range(3)] + [np.zeros((rows, m))]
             code, ran, integ.n_hist = _kernels.rigid_track_chunk(integ.data, integ.state, integ.n_hist, dt, steps,
                                                                  decimate, lim, *out)
-            k = ran // decimate if code else rows
-            t = (done + decimate * (np.arange(k) + 1)) * dt
+            k, t = stored_rows(code, ran, decimate, False, done * dt, dt)
             block = np.hstack([out[0][:k], out[1][:k], out[2][:k]])
             times.append(t)
             blocks.append(block)

@@ -17,15 +17,16 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import DivergenceError, ModelError
+from ..errors import DerailmentError, DivergenceError, ModelError
 from ..vehicle.bodies import DOF_NAMES
 from . import _kernels
+from .chunk_rows import output_rows, stored_rows
 from .compiled import compile_vehicle
 from .result import SimulationResult, load_result
 from .result_file import ResultWriter
 from .static import static_wheelset_loads
 from .vehicle_integrator import VehicleIntegrator
-from .wheel_rail import DIAG_COLUMNS
+from .wheel_rail import DIAG_COLUMNS, FLAG_BEYOND_PROFILE
 
 __all__ = ["CoSimulation", "OutputPoint"]
 
@@ -319,11 +320,9 @@ class CoSimulation:
         try:
             while done < total:
                 steps = min(chunk, total - done)
-                rows = steps // decimate
                 t0 = self.steps_done * dt
                 code, ran, bad, (ox, _, oa, od, orl) = self.advance(steps, decimate, lim)
-                k = ran // decimate if code else rows
-                t = t0 + decimate * (np.arange(k) + 1) * dt
+                k, t = stored_rows(code, ran, decimate, bad >= 0, t0, dt)
                 ch = self._channels(ox[:k], oa[:k], od[:k], orl[:k])
                 if writer:
                     pending.append((t, ch))
@@ -339,6 +338,10 @@ class CoSimulation:
                 if code != _kernels.OK:
                     status = "diverged"
                     message = self._divergence(integ.x, self.steps_done * dt, code, bad, limit)
+                    break
+                off_table = self._off_table(ox[:k], od[:k], t)
+                if off_table:
+                    status, message = "derailed", off_table
                     break
         except KeyboardInterrupt:
             status, message = "interrupted", f"interrupted at t = {self.steps_done * dt:.4f} s ({V * self.steps_done * dt:.1f} m)"
@@ -359,19 +362,36 @@ class CoSimulation:
                                       units, status, message, meta, None)
         if status == "diverged":
             raise DivergenceError(message + (f"; results up to then are in {path}" if path else ""))
+        if status == "derailed":
+            raise DerailmentError(message + (f"; results up to then are in {path}" if path else ""))
         return result
+
+    def _off_table(self, x: np.ndarray, diag: np.ndarray, t: np.ndarray) -> str:
+        """Why the run must stop because a wheel left its contact table in these output rows
+        (the flange climbed past the table, or the table is narrower than the motion), else ""."""
+        flags = diag[..., DIAG_COLUMNS.index("flags")].astype(np.int64) & FLAG_BEYOND_PROFILE
+        hit = np.argwhere(flags)
+        if hit.size == 0:
+            return ""
+        row, w, side = (int(v) for v in hit[0])
+        iy = int(self.ws[0][w, DOF_NAMES.index("y")])
+        y = f" at wheelset y = {1e3 * x[row, iy]:.1f} mm" if iy >= 0 else ""
+        return (f"derailed at t = {t[row]:.4f} s: the {('left', 'right')[side]} wheel of {self.cv.wheelsets[w]} left "
+                f"the contact table{y} (flange climb past the table's lateral range, or a table too narrow for "
+                f"the motion: widen [contact] table_half_width_mm to tell them apart)")
 
     def advance(self, steps: int, decimate: int = 1, limit=0.5):
         """Advance vehicle and track by ``steps`` steps from the current state (the numba loop).
 
         Returns ``(code, ran, bad, (x, v, a, diag, rail))``: the kernel's status, the steps
         run, the wheelset whose forces failed (-1 if none) and the states every ``decimate``
-        steps. ``limit`` [m, rad] is a scalar or one value per DOF. Used by :meth:`run` and
+        steps (and a diverged state in the row after them: :mod:`.chunk_rows`). ``limit`` [m, rad]
+        is a scalar or one value per DOF. Used by :meth:`run` and
         by diagnostics that need the state between steps (:mod:`vtcs.cosim.energy`).
         """
         integ, sim = self.integrator, self.track.sim
         nw, n, dt, V = len(self.cv.wheelsets), self.cv.n, self.dt, self.speed
-        rows = steps // decimate
+        rows = output_rows(steps, decimate)
         ox, ov, oa = (np.zeros((rows, n)) for _ in range(3))
         od = np.zeros((rows, nw, 2, len(DIAG_COLUMNS)))
         orl = np.zeros((rows, nw, 2, 3))

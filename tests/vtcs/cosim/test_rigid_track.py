@@ -96,3 +96,10 @@ def test_divergence_stops_with_time_body_and_quantity_and_keeps_the_file(car, tm
         assert h5.attrs["status"] == "diverged"
         assert h5["time"].shape[0] > 100
         assert h5["channels/wheelset1/cg/y"].attrs["units"] == "m"
+        # issue 19: the last row is the state that diverged, at its time (it was zeros before)
+        t_div = float(str(info.value).split("diverged at t = ", 1)[1].split(" s", 1)[0])
+        time = h5["time"][()]
+        assert time[-1] == pytest.approx(t_div, abs=5e-5) and np.all(np.diff(time) > 0)
+        body, q, _, value = str(info.value).split(" s: ", 1)[1].split()[:4]     # "<body> <dof> = <value>"
+        assert h5[f"channels/{body}/cg/{q}"][-1] == pytest.approx(float(value), rel=1e-3)
+        assert abs(float(value)) > 0.01
