@@ -19,7 +19,7 @@ from track.parameters import did_you_mean
 
 from .errors import CaseError
 
-__all__ = ["check_gauge_mm", "from_table", "inclination_ratio", "to_table"]
+__all__ = ["check_gauge_mm", "check_range", "from_table", "inclination_ratio", "to_table"]
 
 
 def _type_name(tp) -> str:
@@ -60,6 +60,8 @@ def _convert(value, tp, where: str):
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise CaseError(f"{where} = {value!r}: expected a number")
+        if not math.isfinite(value):   # nan and inf pass every "> 0" check that follows: refused here
+            raise CaseError(f"{where} = {value!r}: expected a finite number")
         return float(value)
     if tp is int:
         if isinstance(value, bool) or not isinstance(value, int):
@@ -105,6 +107,17 @@ def to_table(obj) -> dict:
             v = [to_table(x) if dataclasses.is_dataclass(x) else x for x in v]
         out[f.name] = v
     return out
+
+
+def check_range(where: str, value: float, low: float, high: float, low_open: bool = True,
+                high_open: bool = False, unit: str = "") -> None:
+    """Refuse ``value`` outside ``low .. high`` (open or closed ends) with a message naming ``where``."""
+    above = value > low if low_open else value >= low
+    below = value < high if high_open else value <= high
+    if not (above and below):
+        u = f" {unit}" if unit else ""
+        raise CaseError(f"{where} = {value!r}{u}: expected {'(' if low_open else '['}{low:g}, {high:g}"
+                        f"{')' if high_open else ']'}{u}")
 
 
 def inclination_ratio(text: str, where: str) -> float:

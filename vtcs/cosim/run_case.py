@@ -47,7 +47,7 @@ from pathlib import Path
 
 from ..case import VehicleSpec, read_toml
 from ..errors import CaseError
-from ..schema import check_gauge_mm, from_table, inclination_ratio, to_table
+from ..schema import check_gauge_mm, check_range, from_table, inclination_ratio, to_table
 from .route_case import RouteSpec, TurnoutSpec
 
 __all__ = ["ContactSpec", "FlexibleSpec", "IrregularitySpec", "OutputSpec", "RouteSpec", "RunCase", "RunSpec",
@@ -108,6 +108,16 @@ class ContactSpec:
         if not 0 < self.mu <= 1:
             raise CaseError(f"{where}.mu = {self.mu}: expected 0 < mu <= 1")
         check_gauge_mm(self.gauge_mm, f"{where}.gauge_mm")
+        # flange back below the gauge by two flange thicknesses (about 2 x 20-35 mm: EN 13715)
+        check_range(f"{where}.flange_back_mm", self.flange_back_mm, self.gauge_mm - 120.0, self.gauge_mm - 20.0,
+                    unit="mm")
+        check_range(f"{where}.wear_depth_mm", self.wear_depth_mm, 0.0, 10.0, low_open=False, unit="mm")
+        check_range(f"{where}.wear_half_width_mm", self.wear_half_width_mm, 0.0, 60.0, unit="mm")
+        check_range(f"{where}.E", self.E, 0.0, 1e13, unit="Pa")
+        check_range(f"{where}.nu", self.nu, 0.0, 0.5, low_open=False, high_open=True)
+        check_range(f"{where}.table_half_width_mm", self.table_half_width_mm, 0.5, 40.0, low_open=False, unit="mm")
+        for key in ("n_strips", "n_cells"):
+            check_range(f"{where}.{key}", getattr(self, key), 4, 400, low_open=False)
 
     @property
     def inclination_value(self) -> float:
@@ -125,6 +135,11 @@ class TrackSpec:
     rotational_mass_scale: float = 1.0
     n_slabs: int = 20
 
+    def validate(self, where: str) -> None:
+        check_range(f"{where}.elements_per_bay", self.elements_per_bay, 1, 64, low_open=False)
+        check_range(f"{where}.rotational_mass_scale", self.rotational_mass_scale, 0.0, 1e3)
+        check_range(f"{where}.n_slabs", self.n_slabs, 2, 1000, low_open=False)
+
 
 @dataclass(frozen=True)
 class IrregularitySpec:
@@ -134,6 +149,14 @@ class IrregularitySpec:
     seed: int = 1
     wavelength_m: list[float] = field(default_factory=lambda: [1.0, 120.0])
     file: str = ""
+
+    def validate(self, where: str) -> None:
+        w = self.wavelength_m
+        if len(w) != 2 or not 0 < w[0] < w[1] <= 1e4:
+            raise CaseError(f"{where}.wavelength_m = {w}: expected [shortest, longest] with 0 < shortest < longest "
+                            f"<= 10000 m")
+        if self.seed < 0:
+            raise CaseError(f"{where}.seed = {self.seed}: expected an integer >= 0")
 
 
 @dataclass(frozen=True)
