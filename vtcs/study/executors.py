@@ -2,7 +2,8 @@
 
 Contract: an executor is a callable ``executor(function, items, workers, scheduler)``
 returning an iterator over ``(item, result)`` pairs in completion order; ``function``
-and ``items`` are picklable. ``"process"`` (default) uses a local process pool,
+and ``items`` are picklable. ``"process"`` (default) uses a local process pool (its workers
+die with the parent; an interrupted study terminates them at once),
 ``"serial"`` runs in this process, ``"dask"`` submits to a Dask distributed
 scheduler (``scheduler = "tcp://host:8786"``, or a ``distributed.Client``).
 """
@@ -32,21 +33,43 @@ def _serial(function: Callable, items: Iterable, workers, scheduler) -> Iterator
         yield item, function(item)
 
 
+def _tagged(function: Callable, item):
+    """``(item, function(item))``: a worker's result with the item it belongs to."""
+    return item, function(item)
+
+
+def _worker_start() -> None:
+    """Set up a pool worker: it dies with its parent (a killed study leaves no workers behind; Linux
+    ``PR_SET_PDEATHSIG``) and leaves Ctrl-C to the parent, which stops the pool at once."""
+    import signal
+    import sys
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        try:
+            ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGKILL)   # 1 = PR_SET_PDEATHSIG
+        except (OSError, AttributeError):
+            return
+        if os.getppid() == 1:     # the parent died before prctl took effect
+            os._exit(1)
+
+
 @register_executor("process")
 def _process(function: Callable, items: list, workers: int | None, scheduler) -> Iterator:
+    import functools
     import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor, as_completed
 
     n = workers or os.cpu_count() or 1
     # spawn: a clean interpreter per worker, safe with numba and BLAS threads
-    with ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn")) as pool:
-        futures = {pool.submit(function, item): item for item in items}
-        try:
-            for fut in as_completed(futures):
-                yield futures[fut], fut.result()
-        finally:
-            for fut in futures:
-                fut.cancel()
+    pool = multiprocessing.get_context("spawn").Pool(min(n, max(1, len(items))), initializer=_worker_start)
+    try:
+        yield from pool.imap_unordered(functools.partial(_tagged, function), items)
+        pool.close()
+    finally:
+        pool.terminate()     # an interrupted study stops its workers now, not after their points
+        pool.join()
 
 
 @register_executor("dask")

@@ -16,7 +16,7 @@ from .evaluate import evaluate_point, tasks_for
 from .executors import EXECUTORS
 from .points import design_points
 from .spec import StudySpec
-from .store import read_points, study_fingerprint, write_points
+from .store import Journal, read_points, study_fingerprint, write_points
 
 __all__ = ["StudyResult", "run_study"]
 
@@ -109,6 +109,9 @@ def run_study(spec: StudySpec, out_dir: str | Path, executor: str = "process", w
         kept = set_aside(path)
         print(f"{path}: not reused ({'; '.join(stale)}); moved to {kept.name}, all points run again",
               file=sys.stderr)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    journal = Journal(path, inputs)
+    records.update(journal.read())      # points finished after the last rewrite of study.h5
     series = {p.key: p.series for p in points}
     series.update({k: json.loads(k)["series"] for k in records if k not in series})
     todo = [t for t in tasks if t.key not in records]
@@ -119,17 +122,22 @@ def run_study(spec: StudySpec, out_dir: str | Path, executor: str = "process", w
         from tqdm import tqdm
 
         bar = tqdm(total=len(tasks), initial=len(tasks) - len(todo), desc=spec.study.name, unit="pt")
+    def rewrite():
+        write_points(path, records, series, toml, inputs, spec.study.analysis)
+        journal.clear()
+
     try:
         for task, rec in EXECUTORS[executor](evaluate_point, todo, workers, scheduler):
             records[task.key] = rec
+            journal.append(task.key, rec)
             if bar:
                 bar.update()
             if time.monotonic() - last > flush_seconds:
-                write_points(path, records, series, toml, inputs, spec.study.analysis)
+                rewrite()
                 last = time.monotonic()
     finally:
         if bar:
             bar.close()
-        if todo:
-            write_points(path, records, series, toml, inputs, spec.study.analysis)
+        if todo or journal.path.exists():
+            rewrite()
     return StudyResult(spec, records, series, path, len(todo))

@@ -1,4 +1,6 @@
-"""The HDF5 study file: every finished point, rewritten atomically as the study runs.
+"""The HDF5 study file: every finished point, rewritten atomically as the study runs, and its
+journal: each point appended and flushed to disk the moment it finishes (:class:`Journal`), so a
+killed study computes no finished point again.
 
 Layout (docs/results-format.md): root provenance attributes (``kind = "study"``,
 ``case_toml`` = the study file) plus ``input_fingerprint`` (:func:`study_fingerprint`); group ``points`` with one
@@ -10,13 +12,14 @@ analysis outputs (``speed`` [m/s], ``frequency`` [Hz], ``mode`` for SBP studies;
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 
 import numpy as np
 
 from ..errors import CaseError
 
-__all__ = ["read_points", "study_fingerprint", "write_points"]
+__all__ = ["Journal", "read_points", "study_fingerprint", "write_points"]
 
 
 def study_fingerprint(task):
@@ -93,3 +96,53 @@ def write_points(path: Path, records: dict[str, dict], series: dict[str, str], s
                           "1", "least damping ratio per speed")
             write_dataset(g, "frequency", np.array([r.get("frequency", nan) for r in ok]), "Hz",
                           "frequency of the least damped mode per speed")
+
+
+class Journal:
+    """``study.h5.journal``: one JSON line per finished point (``inputs`` digest, ``key``, ``record``),
+    appended and fsynced as each point finishes; folded into ``study.h5`` when it is rewritten.
+
+    Lines of other inputs, and a last line torn by a kill, are skipped when read.
+    """
+
+    def __init__(self, study_path: Path, inputs):
+        self.path = Path(study_path).with_name(Path(study_path).name + ".journal")
+        self.digest = inputs.digest
+
+    def read(self) -> dict[str, dict]:
+        """Points journaled under the same inputs."""
+        out: dict[str, dict] = {}
+        if not self.path.is_file():
+            return out
+        foreign = 0
+        for line in self.path.read_text(errors="replace").splitlines():
+            try:
+                row = json.loads(line)
+            except ValueError:
+                continue      # a line torn by a kill mid-write
+            if isinstance(row, dict) and row.get("inputs") == self.digest and isinstance(row.get("record"), dict):
+                out[str(row.get("key"))] = row["record"]
+            else:
+                foreign += 1
+        if foreign:           # points of other inputs: kept beside, never mixed in
+            from track.atomic import set_aside
+
+            set_aside(self.path)
+        return out
+
+    def append(self, key: str, record: dict) -> None:
+        """Record one finished point on disk now."""
+        line = json.dumps({"inputs": self.digest, "key": key, "record": record}, default=_plain) + "\n"
+        with open(self.path, "a") as fh:
+            fh.write(line)
+            fh.flush()
+            os.fsync(fh.fileno())
+
+    def clear(self) -> None:
+        """Forget the journal (its points are in ``study.h5`` now)."""
+        self.path.unlink(missing_ok=True)
+
+
+def _plain(v):
+    """numpy scalars and arrays as JSON numbers and lists."""
+    return v.tolist() if isinstance(v, (np.ndarray, np.generic)) else str(v)

@@ -1,0 +1,93 @@
+"""A killed ``vtcs study`` (the real CLI in a subprocess): no worker outlives it, every point
+finished before the kill is kept on disk, and the rerun computes only the rest."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import h5py
+import pytest
+
+from vtcs.study import load_study, run_study
+
+STUDY = """
+[study]
+name = "kill"
+
+[vehicle]
+name = "single_wheelset"
+
+[critical_speed]
+range_kmh = [5.0, 1500.0]
+tol_kmh = 0.001
+
+[[parameters]]
+name = "conicity"
+lower = 0.05
+upper = 0.4
+count = 80
+"""
+
+
+def _children(pid: int) -> list[int]:
+    out = []
+    for task in Path(f"/proc/{pid}/task").iterdir():
+        text = (task / "children").read_text().split()
+        out += [int(c) for c in text]
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().split()[2] not in ("Z", "X")
+    except FileNotFoundError:
+        return False
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+@pytest.mark.parametrize("how", [signal.SIGKILL, signal.SIGTERM])
+def test_killed_study_leaves_no_workers_and_loses_no_finished_point(tmp_path, how):
+    (tmp_path / "study.toml").write_text(STUDY)
+    out = tmp_path / "out"
+    journal = out / "study.h5.journal"
+    cmd = [sys.executable, "-m", "vtcs", "study", str(tmp_path / "study.toml"), "-o", str(out), "-j", "2",
+           "--no-progress"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env={**os.environ})
+    deadline = time.monotonic() + 240
+    while time.monotonic() < deadline and proc.poll() is None:
+        if journal.is_file() and len(journal.read_text().splitlines()) >= 4:
+            break
+        time.sleep(0.05)
+    assert proc.poll() is None, f"the study ended before it could be killed: {proc.stderr.read()!r}"
+    workers = _children(proc.pid)
+    assert workers, "no worker processes found"
+    t_kill = time.monotonic()
+    proc.send_signal(how)
+    proc.wait(timeout=30)
+    answered = time.monotonic() - t_kill
+    time.sleep(1.0)
+    assert not [w for w in workers if _alive(w)], "workers outlived the study"
+    if how == signal.SIGTERM:   # handled like Ctrl-C: the study file is rewritten, within a second
+        assert proc.returncode == 130 and answered < 5.0
+    kept = set()
+    for line in journal.read_text().splitlines() if journal.exists() else ():
+        try:
+            kept.add(json.loads(line)["key"])
+        except ValueError:      # a line torn by the kill is not a finished point
+            pass
+    if (out / "study.h5").exists():
+        with h5py.File(out / "study.h5") as h5:
+            kept |= {k.decode() for k in h5["points/key"][()]}
+    assert len(kept) >= 4
+    spec = load_study(tmp_path / "study.toml")
+    resumed = run_study(spec, out, executor="serial", progress=False)
+    assert len(resumed.records) == 80 and not resumed.failures
+    # every point finished before the kill was on disk: only the others are computed again
+    assert resumed.computed == 80 - len(kept)
+    fresh = run_study(spec, tmp_path / "fresh", executor="serial", progress=False)
+    assert resumed.records == fresh.records            # bit for bit: same code, same inputs
