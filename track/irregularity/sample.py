@@ -123,8 +123,8 @@ class IrregularitySample:
             with h5py.File(tmp, "w") as h5:
                 h5.attrs["format"] = "vtcs-irregularity-1"
                 for k, v in self.metadata.items():
-                    # a 128-bit seed has no HDF5 integer type: it is stored as its decimal digits
-                    h5.attrs[k] = str(v) if k == "seed" else v
+                    # a drawn 128-bit seed has no HDF5 integer type: it is stored as its decimal digits
+                    h5.attrs[k] = str(v) if k == "seed" and not -2**63 <= v < 2**63 else v
                 h5.create_dataset("s", data=self.s).attrs["unit"] = "m"
                 for n, v in self.components.items():
                     h5.create_dataset(f"components/{n}", data=v).attrs["unit"] = "m"
