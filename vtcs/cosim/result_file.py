@@ -1,27 +1,87 @@
-"""Streaming HDF5 result files of time simulations.
+"""Streaming HDF5 result files of time simulations, safe against a kill at any moment.
 
-Channels are resizable, chunked datasets appended as the run goes, flushed after
-every chunk, so memory stays constant in distance. The file is written under a
-temporary name; when the run ends — complete, interrupted (Ctrl-C) or diverged — it
-is closed and renamed to its final name, with the root attribute ``status``
-(``"complete"``, ``"interrupted"``, ``"diverged"``) and ``message`` saying which:
-nothing computed is lost.
+While a run goes, every write buffer becomes one **part**, a small complete HDF5 file written
+under a temporary name, flushed to disk and renamed (``track.atomic``) into the folder
+``.<name>.parts/`` beside the result: ``part-00000.h5``, ``part-00001.h5``, ... Each part holds
+its rows (``time`` and the channels) and the **checkpoint** of the simulation at its last row
+(the state a resumed run starts from, :meth:`vtcs.cosim.simulation.CoSimulation.checkpoint`),
+with the input fingerprint of the run. A part is there whole or not at all, so a kill -9 loses
+at most the rows of the buffer being written, and the memory stays constant in distance.
+
+When the run ends — complete, interrupted (Ctrl-C, SIGTERM), diverged or derailed — the parts
+are merged into the result file (atomically, root attribute ``status`` and ``message`` saying
+which end it was). A complete, diverged or derailed run removes its parts; an interrupted one
+keeps them, so that the same command resumes it (:func:`read_parts`).
 """
 
 from __future__ import annotations
 
-import os
+import shutil
 from pathlib import Path
 
 import numpy as np
 
+from track.atomic import atomic_path
+
 from ..results.hdf5 import write_metadata
 
-__all__ = ["ResultWriter"]
+__all__ = ["PartsState", "ResultWriter", "parts_folder", "read_parts"]
+
+#: format tag of a part file
+PART_FORMAT = "vtcs-simulation-part-1"
+
+
+def parts_folder(path: str | Path) -> Path:
+    """The folder of the parts of the result file ``path``."""
+    path = Path(path)
+    return path.with_name(f".{path.name}.parts")
+
+
+class PartsState:
+    """What the parts of an unfinished run hold: ``parts`` (count), ``rows``, ``t_end`` [s] and the
+    ``checkpoint`` (``name -> array``) at the last row."""
+
+    def __init__(self, parts: int, rows: int, t_end: float, checkpoint: dict[str, np.ndarray]):
+        self.parts, self.rows, self.t_end, self.checkpoint = parts, rows, t_end, checkpoint
+
+
+def read_parts(path: str | Path, inputs_digest: str, channels: dict[str, str]) -> tuple[PartsState | None, str]:
+    """The resumable state of the parts of ``path``, or ``(None, why)`` when there is none to resume
+    from (no parts, other inputs or channels, or none readable). Temporaries of a part being
+    written when the run was killed are removed; parts after a missing or damaged one are
+    dropped (their rows would leave a gap)."""
+    import h5py
+
+    folder = parts_folder(path)
+    if not folder.is_dir():
+        return None, "no parts of an unfinished run"
+    for tmp in folder.glob(".*.tmp"):
+        tmp.unlink(missing_ok=True)
+    rows, state, k = 0, None, 0
+    while (folder / f"part-{k:05d}.h5").is_file():
+        try:
+            with h5py.File(folder / f"part-{k:05d}.h5", "r") as h5:
+                if h5.attrs.get("format") != PART_FORMAT or h5.attrs.get("input_digest") != inputs_digest:
+                    return None, f"the parts in {folder} were computed from other inputs"
+                if not all(name in h5["channels"] for name in channels) or h5.attrs.get("first_row") != rows:
+                    return None, f"the parts in {folder} hold other channels or rows"
+                n = h5["time"].shape[0]
+                t_end = float(h5["time"][-1]) if n else 0.0
+                cp = {name: ds[()] for name, ds in h5["checkpoint"].items()}
+        except (OSError, KeyError) as err:
+            for later in sorted(folder.glob("part-*.h5"))[k:]:
+                later.unlink()
+            if state is None:
+                return None, f"{folder / f'part-{k:05d}.h5'} cannot be read ({err})"
+            break
+        rows += n
+        k += 1
+        state = PartsState(k, rows, t_end, cp)
+    return (state, "") if state is not None else (None, f"no part in {folder}")
 
 
 class ResultWriter:
-    """Append-only writer of a ``kind = "simulation"`` result file.
+    """Writer of a ``kind = "simulation"`` result file in parts (see the module).
 
     Parameters
     ----------
@@ -32,51 +92,76 @@ class ResultWriter:
     case_toml : str
         The case as TOML text (provenance).
     attrs : dict
-        Further root attributes (speed, dt, variant, ...).
+        Further root attributes (speed, dt, variant, ``input_fingerprint``, ...).
+    resume : PartsState, optional
+        Continue after the parts :func:`read_parts` found (same inputs), else start afresh.
+    inputs_digest : str
+        Digest of the run's input fingerprint, stored in each part (a resume checks it).
     """
 
-    def __init__(self, path: str | Path, channels: dict[str, str], case_toml: str = "", attrs: dict | None = None):
-        import h5py
-
+    def __init__(self, path: str | Path, channels: dict[str, str], case_toml: str = "", attrs: dict | None = None,
+                 resume: PartsState | None = None, inputs_digest: str = ""):
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self.tmp = self.path.with_name(f".{self.path.name}.tmp-{os.getpid()}")
-        self.h5 = h5py.File(self.tmp, "w")
-        write_metadata(self.h5, "simulation", case_toml)
-        for k, v in (attrs or {}).items():
-            self.h5.attrs[k] = v
-        self.h5.attrs["status"] = "running"
-        g = self.h5.create_group("channels")
-        self._time = self.h5.create_dataset("time", shape=(0,), maxshape=(None,), chunks=(4096,), dtype="f8")
-        self._time.attrs["units"] = "s"
-        self._sets = {}
-        for name, units in channels.items():
-            ds = g.create_dataset(name, shape=(0,), maxshape=(None,), chunks=(4096,), dtype="f8")
-            ds.attrs["units"] = units
-            self._sets[name] = ds
-        self.rows = 0
+        self.folder = parts_folder(self.path)
+        if resume is None and self.folder.exists():
+            shutil.rmtree(self.folder)
+        self.folder.mkdir(exist_ok=True)
+        self.channels, self.case_toml, self.attrs = dict(channels), case_toml, dict(attrs or {})
+        self.digest = inputs_digest
+        self.parts = resume.parts if resume else 0
+        self.rows = resume.rows if resume else 0
 
-    def append(self, time: np.ndarray, values: dict[str, np.ndarray]) -> None:
-        """Append samples: ``time`` (k,) and every channel's (k,) values; then flush."""
+    def append(self, time: np.ndarray, values: dict[str, np.ndarray], checkpoint: dict[str, np.ndarray] | None = None
+               ) -> None:
+        """Write samples ``time`` (k,) and every channel's (k,) values as the next part, with the
+        simulation's ``checkpoint`` at the last of them; on disk when this returns."""
+        import h5py
+
         k = len(time)
         if k == 0:
             return
-        new = self.rows + k
-        self._time.resize((new,))
-        self._time[self.rows:new] = time
-        for name, ds in self._sets.items():
-            ds.resize((new,))
-            ds[self.rows:new] = values[name]
-        self.rows = new
-        self.h5.flush()
+        target = self.folder / f"part-{self.parts:05d}.h5"
+        with atomic_path(target) as tmp, h5py.File(tmp, "w") as h5:
+            h5.attrs.update({"format": PART_FORMAT, "input_digest": self.digest, "first_row": self.rows})
+            h5.create_dataset("time", data=np.asarray(time, dtype="f8"))
+            g = h5.create_group("channels")
+            for name in self.channels:
+                g.create_dataset(name, data=np.asarray(values[name], dtype="f8"))
+            c = h5.create_group("checkpoint")
+            for name, arr in (checkpoint or {}).items():
+                c.create_dataset(name, data=arr)
+        self.parts += 1
+        self.rows += k
 
     def close(self, status: str = "complete", message: str = "", **attrs) -> Path:
-        """Finish the file under its final name with ``status``, ``message`` and further
-        root attributes (wall time, real-time factor)."""
-        self.h5.attrs["status"] = status
-        self.h5.attrs["message"] = message
-        for k, v in attrs.items():
-            self.h5.attrs[k] = v
-        self.h5.close()
-        os.replace(self.tmp, self.path)
+        """Merge the parts into the result file with ``status``, ``message`` and further root
+        attributes (wall time, real-time factor); the parts stay only for an interrupted run."""
+        import h5py
+
+        files = [self.folder / f"part-{k:05d}.h5" for k in range(self.parts)]
+        with atomic_path(self.path) as tmp, h5py.File(tmp, "w") as out:
+            write_metadata(out, "simulation", self.case_toml)
+            out.attrs.update(self.attrs)
+            out.attrs.update({"status": status, "message": message, **attrs})
+            t = out.create_dataset("time", shape=(self.rows,), dtype="f8", chunks=(min(4096, self.rows),)
+                                   if self.rows else None)
+            t.attrs["units"] = "s"
+            g = out.create_group("channels")
+            sets = {}
+            for name, units in self.channels.items():
+                ds = g.create_dataset(name, shape=(self.rows,), dtype="f8",
+                                      chunks=(min(4096, self.rows),) if self.rows else None)
+                ds.attrs["units"] = units
+                sets[name] = ds
+            row = 0
+            for f in files:
+                with h5py.File(f, "r") as part:
+                    n = part["time"].shape[0]
+                    t[row:row + n] = part["time"][()]
+                    for name, ds in sets.items():
+                        ds[row:row + n] = part["channels"][name][()]
+                row += n
+        if status != "interrupted":
+            shutil.rmtree(self.folder, ignore_errors=True)
         return self.path

@@ -168,6 +168,9 @@ class RunSpec:
     dt: float = 1e-4
     output_rate_hz: float = 1000.0
     settle_m: float = 50.0
+    #: simulated seconds per write buffer: the file gets a part and a checkpoint this often, so a
+    #: killed run loses at most this much (each part costs a fixed time per channel)
+    buffer_s: float = 4.0
 
     def validate(self, where: str) -> None:
         if not self.speed_kmh > 0:
@@ -180,6 +183,7 @@ class RunSpec:
             raise CaseError(f"{where}.output_rate_hz = {self.output_rate_hz}: must lie in (0, 1/dt]")
         if not 0 <= self.settle_m < self.distance_m:
             raise CaseError(f"{where}.settle_m = {self.settle_m}: must lie in [0, distance_m)")
+        check_range(f"{where}.buffer_s", self.buffer_s, 0.0, 60.0, unit="s")
 
 
 @dataclass(frozen=True)

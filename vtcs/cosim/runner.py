@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import CaseError
+from .result_file import parts_folder, read_parts
 from .run_case import RunCase, load_run_case
 
 __all__ = ["VariantRun", "build_route_contact", "build_simulation", "contact_model", "finished_run", "run_case_file",
@@ -231,8 +232,9 @@ def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
 
     ``distance_m`` overrides the case's distance (short demonstration runs); ``table_cache`` the
     case's ``[route] table_cache`` folder (:func:`table_cache_folder`). A variant whose file is
-    already a complete run of the same case by the same code (:func:`finished_run`) is reused, so
-    an interrupted study resumes where it stopped; ``rerun`` runs every variant again.
+    already a complete run of the same inputs (:func:`finished_run`) is reused, and an unfinished one
+    (interrupted, killed) of the same inputs continues from its last checkpoint
+    (:mod:`.result_file`); ``rerun`` runs every variant again from the start.
     """
     from ..results import atomic_output
 
@@ -258,8 +260,14 @@ def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
             continue
         sim, conicity = build_simulation(case, out_dir, table_cache_folder(case, path, table_cache))
         # after the build: a modal body built by it is an input of the run like a given one
-        attrs = {"variant": case.name, "equivalent_conicity_3mm": conicity,
-                 "input_fingerprint": run_fingerprint(case, out_dir).to_json()}
+        inputs = run_fingerprint(case, out_dir)
+        attrs = {"variant": case.name, "equivalent_conicity_3mm": conicity, "input_fingerprint": inputs.to_json()}
+        resume, why_not = (None, "--rerun") if rerun else read_parts(target, inputs.digest, sim.channel_units())
+        if progress and resume is not None:
+            print(f"{case.name}: resuming from t = {resume.t_end:.3f} s ({resume.parts} parts of an unfinished run "
+                  f"in {parts_folder(target)})", file=sys.stderr)
+        elif progress and parts_folder(target).exists():
+            print(f"{case.name}: not resumed ({why_not}); running from the start", file=sys.stderr)
         if sim.route_contact is not None:
             rc = sim.route_contact
             attrs.update(route_stations=int(rc.stations.size), route_tables=len(rc.tables),
@@ -271,7 +279,8 @@ def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
                       f"({rc.nbytes / 1e6:.0f} MB; table cache {rc.cache_hits} hits, {rc.cache_misses} misses) "
                       f"in {rc.build_seconds:.1f} s", file=sys.stderr)
         res = sim.run(case.run.distance_m, path=target, output_dt=1.0 / case.run.output_rate_hz,
-                      case_toml=case.to_toml(), attrs=attrs, progress=progress)
+                      case_toml=case.to_toml(), attrs=attrs, progress=progress, resume=resume,
+                      inputs_digest=inputs.digest, write_seconds=case.run.buffer_s)
         runs.append(VariantRun(case, res, conicity, target))
     if cases[0].route is not None and cases[0].route.turnouts:
         from .passage_report import passage_report

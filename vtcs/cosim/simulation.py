@@ -268,10 +268,57 @@ class CoSimulation:
             out[f"{w}/axle/H"] = (diag[:, i, 0, DIAG_COLUMNS.index("Y")] + diag[:, i, 1, DIAG_COLUMNS.index("Y")])
         return out
 
+    # -- checkpoints -------------------------------------------------------------------------
+    #: slots of the contact / route kernel data that are working arrays (the rest are tables)
+    _CONTACT_WORK, _ROUTE_WORK = 10, 5
+
+    def checkpoint(self, chunk_steps: int) -> dict[str, np.ndarray]:
+        """Everything that changes while the simulation runs, at the current step: the vehicle
+        integrator's state and history, the track window's state and position, the working
+        arrays of the contact kernels; with the chunk length, so that :meth:`restore` replays the
+        window's shifts exactly as they happened."""
+        sim = self.track.sim
+        cp = {"steps_done": np.int64(self.steps_done), "chunk_steps": np.int64(chunk_steps),
+              "n_hist": np.int64(self.integrator.n_hist), "track_started": self.track.started.copy(),
+              "sim_xv": sim._xv.copy(), "sim_a": sim.a.copy(), "sim_a_prev": sim.a_prev.copy(), "sim_f": sim._f.copy(),
+              "sim_started": np.bool_(sim._started), "sim_t": np.float64(sim.t), "sim_origin": np.float64(sim.origin),
+              "sim_shifts": np.int64(sim.shifts), "sim_substeps": np.int64(sim.substeps)}
+        for i, arr in enumerate(self.integrator.state):
+            cp[f"vehicle_{i}"] = arr.copy()
+        for i, arr in enumerate(self.contact.kernel_data[self._CONTACT_WORK:]):
+            cp[f"contact_{i}"] = arr.copy()
+        for i, arr in enumerate(self.route_data[self._ROUTE_WORK:]):
+            cp[f"route_{i}"] = arr.copy()
+        return cp
+
+    def restore(self, cp: dict[str, np.ndarray]) -> None:
+        """Continue from a :meth:`checkpoint` of a simulation built from the same inputs: the track
+        window is moved through the same shifts (its supports and slabs along the route follow),
+        then every changing array is set back. Raises ModelError if the window ends elsewhere."""
+        sim, chunk, done = self.track.sim, int(cp["chunk_steps"]), int(cp["steps_done"])
+        for b in range(0, done, chunk):       # the window's moves, as advance() made them
+            sim.follow(self.s_route + self.speed * b * self.dt)
+        if sim.shifts != int(cp["sim_shifts"]) or sim.origin != float(cp["sim_origin"]) or \
+                sim.substeps != int(cp["sim_substeps"]):
+            raise ModelError(f"checkpoint at step {done}: the track window replays to origin {sim.origin} m, "
+                             f"{sim.shifts} shifts, {sim.substeps} sub-steps, not {float(cp['sim_origin'])} m, "
+                             f"{int(cp['sim_shifts'])}, {int(cp['sim_substeps'])}: not the same simulation")
+        for i, arr in enumerate(self.integrator.state):
+            arr[...] = cp[f"vehicle_{i}"]
+        for i, arr in enumerate(self.contact.kernel_data[self._CONTACT_WORK:]):
+            arr[...] = cp[f"contact_{i}"]
+        for i, arr in enumerate(self.route_data[self._ROUTE_WORK:]):
+            arr[...] = cp[f"route_{i}"]
+        self.integrator.n_hist = int(cp["n_hist"])
+        self.track.started[...] = cp["track_started"]
+        sim._xv[...], sim.a[...], sim.a_prev[...], sim._f[...] = cp["sim_xv"], cp["sim_a"], cp["sim_a_prev"], cp["sim_f"]
+        sim._started, sim.t = bool(cp["sim_started"]), float(cp["sim_t"])
+        self.steps_done = done
+
     # -- running -------------------------------------------------------------------------------
     def run(self, distance: float, path: str | Path | None = None, output_dt: float = 1e-3, case_toml: str = "",
             attrs: dict | None = None, progress: bool = True, chunk_seconds: float = 0.25,
-            limit: float = 0.5, write_seconds: float = 4.0) -> SimulationResult:
+            limit: float = 0.5, write_seconds: float = 4.0, resume=None, inputs_digest: str = "") -> SimulationResult:
         """Run over ``distance`` [m]; channels every ``output_dt`` [s] streamed to ``path``.
 
         The numba loop runs ``chunk_seconds`` at a time (the track window follows the vehicle
@@ -282,6 +329,9 @@ class CoSimulation:
         finite or exceeds ``limit`` [m, rad]; the file keeps everything up to then.
         With ``path`` the memory stays constant in ``distance``: the returned result reads its
         channels from the file (:class:`vtcs.cosim.result.FileChannels`); without, it holds them.
+        The file is written in parts, each with a :meth:`checkpoint` (:mod:`.result_file`): a kill
+        loses at most the last ``write_seconds``; ``resume`` (a :class:`.result_file.PartsState` of
+        a run of the same inputs, ``inputs_digest``) continues from its last checkpoint.
         """
         if not distance > 0:
             raise ModelError(f"co-simulation: distance = {distance!r} m must be > 0")
@@ -297,7 +347,11 @@ class CoSimulation:
         total = int(round(distance / V / dt))
         units = self.channel_units()
         meta = {"speed": V, "dt": dt, "distance": distance, **(attrs or {})}
-        writer = ResultWriter(path, units, case_toml, meta) if path else None
+        if resume is not None:
+            if path is None or int(resume.checkpoint["chunk_steps"]) != chunk:
+                raise ModelError("co-simulation: resume needs the result path and the same chunk length")
+            self.restore(resume.checkpoint)
+        writer = ResultWriter(path, units, case_toml, meta, resume, inputs_digest) if path else None
         collected: dict[str, list] = {k: [] for k in units}
         times: list[np.ndarray] = []
         integ = self.integrator
@@ -306,14 +360,17 @@ class CoSimulation:
         if progress:
             from tqdm import tqdm
 
-            bar = tqdm(total=round(distance), unit="m", desc=f"{V * 3.6:.0f} km/h")
-        done, status, message = 0, "complete", ""
+            bar = tqdm(total=round(distance), unit="m", desc=f"{V * 3.6:.0f} km/h",
+                       initial=round(V * self.steps_done * dt))
+        done, status, message = self.steps_done, "complete", ""
+        first = self.steps_done
         pending: list[tuple[np.ndarray, dict]] = []
 
         def flush():
             if writer and pending:
                 writer.append(np.concatenate([p[0] for p in pending]),
-                              {key: np.concatenate([p[1][key] for p in pending]) for key in units})
+                              {key: np.concatenate([p[1][key] for p in pending]) for key in units},
+                              self.checkpoint(chunk))
             pending.clear()
 
         t_wall = _time.perf_counter()
@@ -351,7 +408,7 @@ class CoSimulation:
             if bar:
                 bar.close()
             wall = _time.perf_counter() - t_wall
-            meta.update(wall_time=wall, real_time_factor=(done * dt) / wall if wall > 0 else np.nan)
+            meta.update(wall_time=wall, real_time_factor=((done - first) * dt) / wall if wall > 0 else np.nan)
             if writer:
                 writer.close(status, message, wall_time=meta["wall_time"], real_time_factor=meta["real_time_factor"])
         if writer:   # constant memory: the channels stay in the file

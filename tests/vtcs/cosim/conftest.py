@@ -31,7 +31,7 @@ point = [0.0, 1.0, 0.89]
 """
 
 
-@pytest.fixture
+@pytest.fixture(scope="session")
 def rigid_car_case():
     """``rigid_car_case(title, extra)``: the text of :data:`RIGID_CAR_CASE` with a title and further tables."""
     def make(title: str, extra: str) -> str:
