@@ -3,6 +3,7 @@ Sec. 4.5; Kuznetsov 2004, Sec. 10.2.1), with step-size control and special-point
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
@@ -37,6 +38,9 @@ class StepControl:
     max_turn : float
         Largest angle between consecutive tangents [rad]; a larger turn rejects the step
         (it would risk jumping to another branch).
+    max_seconds : float
+        Wall-time budget of the whole branch [s]: past it the branch ends (``completed = False``)
+        with the points found so far and a reason naming where it stopped.
     """
 
     initial: float = 0.01
@@ -46,8 +50,11 @@ class StepControl:
     shrink: float = 0.5
     fast: int = 3
     max_turn: float = 0.5
+    max_seconds: float = 7200.0
 
     def __post_init__(self):
+        if not 0 < self.max_seconds < float("inf"):
+            raise ContinuationError(f"max_seconds = {self.max_seconds}: expected a finite time > 0")
         if not (0 < self.minimum <= self.initial <= self.maximum):
             raise ContinuationError(f"steps minimum = {self.minimum}, initial = {self.initial}, maximum = "
                                     f"{self.maximum}: expected 0 < minimum <= initial <= maximum")
@@ -212,8 +219,14 @@ def follow_periodic_orbits(rhs: Callable, z0, period: float, parameter: float, p
     h, reason, completed = step.initial, f"reached max_points = {max_points}", True
     jac = None          # Jacobian at the last accepted point, for chord steps
     hopf_end = np.nan
+    started = time.perf_counter()
     while len(points) < max_points:
         a = points[-1]
+        if time.perf_counter() - started > step.max_seconds:
+            reason = (f"stopped after {time.perf_counter() - started:.0f} s (max_seconds = {step.max_seconds:g}) at "
+                      f"{parameter_name} = {sp * a.parameter:.8g}, {len(points)} points")
+            completed = False
+            break
         xa = a.unknowns
         f_ref = problem.f(0.0, a.z0, a.parameter)
         corr = problem.correct(xa + h * a.tangent, a.tangent, f_ref, a.z0, jac if chord else None)

@@ -20,10 +20,16 @@ the sensitivities enter the step-size control with the looser absolute tolerance
 The integrator is ``scipy.integrate.solve_ivp`` (default DOP853, ``rtol = 1e-10``,
 ``atol = 1e-12``): an error-controlled high-order method whose tolerance bounds the error of the
 monodromy matrix as well, which a fixed-step scheme of our own would not.
+
+Every integration has a budget (``max_rhs_calls``, ``max_seconds``): a trajectory that turns stiff
+or explodes (the step size collapses) is stopped with :class:`~vtcs.stability.rhs.RhsError` naming
+the time reached, and the caller (a Newton correction of the shooting) rejects the step instead of
+integrating on for ever.
 """
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -59,6 +65,10 @@ class FlowSettings:
         Control the sensitivities' error with ``atol`` like ``z`` ("variational" only).
     sensitivity_atol : float
         Otherwise, their absolute tolerance.
+    max_rhs_calls : int
+        Budget of right-hand-side calls of one integration (of the augmented system).
+    max_seconds : float
+        Budget of wall time of one integration [s].
     """
 
     method: str = "DOP853"
@@ -70,8 +80,13 @@ class FlowSettings:
     dfdp: Callable | None = None
     sensitivity_error_control: bool = False
     sensitivity_atol: float = 1e-6
+    max_rhs_calls: int = 2_000_000
+    max_seconds: float = 300.0
 
     def __post_init__(self):
+        if not (self.max_rhs_calls >= 100 and 0 < self.max_seconds < float("inf")):
+            raise ValueError(f"max_rhs_calls = {self.max_rhs_calls}, max_seconds = {self.max_seconds}: expected "
+                             ">= 100 calls and a finite time > 0")
         if self.monodromy not in MONODROMY_METHODS:
             raise ValueError(f"monodromy = {self.monodromy!r}: expected one of {MONODROMY_METHODS}")
         if self.samples < 8:
@@ -112,9 +127,29 @@ class Flow:
     segments: tuple = ()
 
 
+class _OverBudget(Exception):
+    """An integration used up its budget (raised inside solve_ivp's loop, caught around it)."""
+
+
 def _integrate(fun, y0, T, settings, t_eval, atol=None, t0=0.0):
-    sol = solve_ivp(fun, (t0, t0 + T), y0, method=settings.method, rtol=settings.rtol,
-                    atol=settings.atol if atol is None else atol, t_eval=t_eval)
+    calls, start, reached = 0, time.perf_counter(), [t0]
+
+    def guarded(t, y):
+        nonlocal calls
+        calls += 1
+        reached[0] = t
+        if calls > settings.max_rhs_calls:
+            raise _OverBudget(f"{calls - 1} right-hand-side calls (max_rhs_calls)")
+        if time.perf_counter() - start > settings.max_seconds:
+            raise _OverBudget(f"{settings.max_seconds:g} s (max_seconds)")
+        return fun(t, y)
+
+    try:
+        sol = solve_ivp(guarded, (t0, t0 + T), y0, method=settings.method, rtol=settings.rtol,
+                        atol=settings.atol if atol is None else atol, t_eval=t_eval)
+    except _OverBudget as exc:
+        raise RhsError(f"integration over [{t0:.6g}, {t0 + T:.6g}] stopped at t = {reached[0]:.6g} after {exc}: the "
+                       f"trajectory is stiff or exploding there") from None
     if sol.status != 0:
         raise RhsError(f"integration over [{t0:.6g}, {t0 + T:.6g}] failed: {sol.message}")
     return sol

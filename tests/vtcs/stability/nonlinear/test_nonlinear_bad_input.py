@@ -101,3 +101,29 @@ def test_brute_force_input():
     rest = find_attractor(bautin, [0.2, 0.0], -0.1, BAUTIN)
     with pytest.raises(StabilityError, match="must start from an oscillating attractor"):
         stepwise_ramp(bautin, rest, -0.5, 0.05, BAUTIN)
+
+
+def test_an_integration_that_turns_stiff_stops_at_its_budget_with_the_time_reached():
+    # issue 19: a Newton step into a stiff region integrated on for 25 minutes; now each
+    # integration has a budget and says where it stopped (the shooting then rejects the step)
+    from vtcs.stability.continuation.flow import end_state
+
+    def stiff(t, z, p):      # z' = -k(t) (z - cos t): stiffness grows without bound in time
+        return -1e3 * np.exp(10 * t) * (z - np.cos(t))
+
+    settings = FlowSettings(max_rhs_calls=5_000)
+    with pytest.raises(RhsError, match=r"stopped at t = .* after 5000 right-hand-side calls .*stiff or exploding"):
+        end_state(stiff, np.array([1.0]), 2.0, 0.0, settings)
+    with pytest.raises(RhsError, match=r"after 0.2 s \(max_seconds\)"):
+        end_state(stiff, np.array([1.0]), 2.0, 0.0, FlowSettings(max_seconds=0.2, max_rhs_calls=10**9))
+    with pytest.raises(ValueError, match="max_seconds = inf"):
+        FlowSettings(max_seconds=float("inf"))
+
+
+def test_a_branch_ends_at_its_wall_time_budget_with_the_points_found():
+    branch = follow_from_hopf(bautin, np.zeros(2), 0.0, (-0.5, 0.5), jacobian=np.array([[0.0, -1.0], [1.0, 0.0]]),
+                              max_points=10_000, step=StepControl(max_seconds=1.0))
+    assert not branch.completed and branch.reason.startswith("stopped after")
+    assert "max_seconds = 1" in branch.reason and len(branch.points) >= 2
+    with pytest.raises(ValueError, match="max_seconds"):
+        StepControl(max_seconds=float("inf"))
