@@ -193,8 +193,18 @@ class SlabTrack:
             if not shipped.is_file():
                 raise TrackError(f"track parameter set {path_or_name!r} not found; shipped: crts2")
             data = tomllib.loads(shipped.read_text())
+        where = f"{path_or_name}: "
+        for key in data:
+            if key not in ("name", "description", "source", "parameters"):
+                raise TrackError(f"{where}unknown top-level key {key!r}"
+                                 + did_you_mean(key, ["name", "description", "source", "parameters"]))
+        if not isinstance(data.get("parameters"), dict):
+            raise TrackError(f"{where}parameters = {data.get('parameters')!r}: expected tables [parameters.\"NAME\"]")
+        for key in ("name", "description", "source"):
+            if not isinstance(data.get(key, ""), str):
+                raise TrackError(f"{where}{key} = {data[key]!r}: expected a string")
         params = ParameterSet.from_dict(data.get("name", path_or_name), data["parameters"],
-                                        data.get("description", ""), data.get("source", ""))
+                                        data.get("description", ""), data.get("source", ""), where=where)
         return cls(params, **options)
 
     @classmethod

@@ -234,6 +234,12 @@ class ParameterSet(Mapping[str, Parameter]):
             for key in ("value", "unit"):
                 if key not in entry:
                     raise ParameterError(f"{loc}: missing key {key!r}")
+            for key in ("description", "source"):
+                if not isinstance(entry.get(key, ""), str):
+                    raise ParameterError(f"{loc}.{key} = {entry[key]!r}: expected a string")
+            derived = entry.get("derived_from", [])
+            if not (isinstance(derived, list) and all(isinstance(d, str) for d in derived)):
+                raise ParameterError(f"{loc}.derived_from = {derived!r}: expected a list of parameter names")
             bounds = Bounds.parse(entry["bounds"], f"{loc}.bounds") if "bounds" in entry else Bounds()
             value, unit, source = entry["value"], parse_unit(entry["unit"], f"{loc}.unit"), entry.get("source", "")
             unit_text = unit.text

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 import types
 import typing
 from collections.abc import Mapping
@@ -19,7 +20,7 @@ from track.parameters import did_you_mean
 
 from .errors import CaseError
 
-__all__ = ["check_gauge_mm", "check_range", "from_table", "inclination_ratio", "to_table"]
+__all__ = ["check_file_name", "check_gauge_mm", "check_range", "from_table", "inclination_ratio", "to_table"]
 
 
 def _type_name(tp) -> str:
@@ -78,6 +79,8 @@ def from_table(cls, table: Mapping, where: str):
     """An instance of dataclass ``cls`` from ``table``; errors name ``where.key``."""
     hints = typing.get_type_hints(cls)
     fields = {f.name: f for f in dataclasses.fields(cls)}
+    if not isinstance(table, Mapping):
+        raise CaseError(f"{where} = {table!r}: expected a table")
     for key in table:
         if key not in fields:
             raise CaseError(f"{where}: unknown key {key!r}" + did_you_mean(key, fields))
@@ -107,6 +110,19 @@ def to_table(obj) -> dict:
             v = [to_table(x) if dataclasses.is_dataclass(x) else x for x in v]
         out[f.name] = v
     return out
+
+
+_PLAIN_NAME = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.+-]*$")
+
+
+def check_file_name(where: str, name: str, suffixes: tuple[str, ...] = ()) -> None:
+    """Refuse a name that becomes a file in the output folder unless it is a plain name (letters,
+    digits, ``_ . + -``; no path, no ``..``, no leading dot): a case cannot write outside ``-o``."""
+    if not (isinstance(name, str) and _PLAIN_NAME.match(name) and ".." not in name):
+        raise CaseError(f"{where} = {name!r}: expected a plain file name (letters, digits, _ . + -, not starting "
+                        f"with a dot, no folders), since it names a file in the output folder")
+    if suffixes and not name.lower().endswith(suffixes):
+        raise CaseError(f"{where} = {name!r}: expected a name ending in {' or '.join(suffixes)}")
 
 
 def check_range(where: str, value: float, low: float, high: float, low_open: bool = True,

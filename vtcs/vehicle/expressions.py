@@ -90,7 +90,12 @@ def evaluate(text: str | float | int, params: ParameterSet, where: str = "expres
         raise ModelError(f"{where} = {text!r}: only numbers, parameter names, + - * / ** and "
                          f"{', '.join(FUNCTIONS)} are allowed")
 
-    return float(ev(_parse(text, where)))
+    try:
+        return float(ev(_parse(text, where)))
+    except (ZeroDivisionError, OverflowError, ValueError, TypeError) as exc:
+        if isinstance(exc, ModelError):
+            raise
+        raise ModelError(f"{where} = {text!r}: cannot be evaluated ({exc})") from None
 
 
 Dimension = tuple[int, int, int]

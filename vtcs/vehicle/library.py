@@ -27,6 +27,12 @@ def read_parameter_file(path: Path, name: str) -> ParameterSet:
         if key not in ("set", "parameters"):
             raise ModelError(f"{path}: unknown top-level key {key!r}" + did_you_mean(key, ["set", "parameters"]))
     meta = data.get("set", {})
+    for key, want in (("set", dict), ("parameters", dict)):
+        if not isinstance(data.get(key, {}), want):
+            raise ModelError(f"{path}: {key} = {data[key]!r}: expected a table")
+    for key in ("name", "description", "source"):
+        if not isinstance(meta.get(key, ""), str):
+            raise ModelError(f"{path}: set.{key} = {meta[key]!r}: expected a string")
     return ParameterSet.from_dict(meta.get("name", name), data.get("parameters", {}), meta.get("description", ""),
                                   meta.get("source", ""), where=f"{path}: ")
 
@@ -85,5 +91,8 @@ def load_vehicle(name_or_path: str | Path) -> Vehicle:
     path = vehicle_folder(name_or_path)
     params = read_parameter_file(path / "parameters.toml", path.name)
     topology = read_toml(path / "topology.toml")
-    name = topology.get("vehicle", {}).get("name", path.name)
+    head = topology.get("vehicle", {})
+    name = head.get("name", path.name) if isinstance(head, dict) else path.name
+    if not isinstance(name, str):
+        raise ModelError(f"{path / 'topology.toml'}: vehicle.name = {name!r}: expected a string")
     return Vehicle(name, params, topology, source=str(path / "topology.toml"))

@@ -61,6 +61,11 @@ class Vehicle:
                 raise ModelError(f"{source}: unknown top-level key {key!r}" + did_you_mean(key, _TOPOLOGY_KEYS))
         if not topology.get("bodies"):
             raise ModelError(f"{source}: the topology defines no [[bodies]]")
+        for key in ("bodies", "elements"):
+            if not isinstance(topology.get(key, []), list):
+                raise ModelError(f"{source}: {key} = {topology[key]!r}: expected an array of tables [[{key}]]")
+        if not isinstance(topology.get("vehicle", {}), Mapping):
+            raise ModelError(f"{source}: vehicle = {topology['vehicle']!r}: expected a table [vehicle]")
         self.name = name
         self.parameters = parameters
         self.topology = topology

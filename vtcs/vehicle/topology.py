@@ -8,6 +8,7 @@ vehicle. Every key is checked; unknown ones are errors with suggestions.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
@@ -43,10 +44,16 @@ KEY_DIMENSIONS: dict[str, tuple[int, int, int]] = {
 }
 
 
+#: keys for which +inf means something (a straight transverse profile: an infinite radius)
+_MAY_BE_INFINITE = {"wheel_radius_transverse", "rail_radius_transverse"}
+
+
 def _checked(expr, params: ParameterSet, where: str) -> float:
     """``evaluate`` with the dimension check of :data:`KEY_DIMENSIONS` for the key ``where`` ends in."""
     value = evaluate(expr, params, where)
     key = where.rsplit(".", 1)[-1].split("[", 1)[0]
+    if not (math.isfinite(value) or (value == math.inf and key in _MAY_BE_INFINITE)):
+        raise ModelError(f"{where} = {expr!r} evaluates to {value!r}: expected a finite number")
     need = KEY_DIMENSIONS.get(key)
     got = dimension(expr, params, where) if need is not None else None
     if got is not None and got != need:
@@ -57,8 +64,16 @@ def _checked(expr, params: ParameterSet, where: str) -> float:
     return value
 
 
+#: keys whose value is a name (a string)
+_STRING_KEYS = {"name", "kind", "type", "body1", "body2", "wheelset", "axis", "modal_body", "creep"}
+
+
 def _check_keys(table: Mapping, allowed: set[str], required: set[str], where: str) -> None:
+    if not isinstance(table, Mapping):
+        raise ModelError(f"{where} = {table!r}: expected a table")
     for key in table:
+        if key in _STRING_KEYS and not isinstance(table[key], str):
+            raise ModelError(f"{where}.{key} = {table[key]!r}: expected a string (a name)")
         if key not in allowed:
             raise ModelError(f"{where}: unknown key {key!r}" + did_you_mean(key, allowed))
     for key in sorted(required - set(table)):
@@ -69,8 +84,12 @@ def build_bodies(tables: list[Mapping], params: ParameterSet, where: str) -> tup
     """Bodies from ``[[bodies]]`` tables (``modal_body`` makes a body flexible)."""
     bodies: list[Body] = []
     for i, t in enumerate(tables):
-        loc = f"{where}: bodies[{i}]" + (f" ({t['name']})" if "name" in t else "")
+        loc = f"{where}: bodies[{i}]" + (f" ({t['name']})" if isinstance(t, Mapping) and "name" in t else "")
         _check_keys(t, _BODY_KEYS, {"name", "dofs", "mass", "position"}, loc)
+        dofs = t["dofs"]
+        if not (isinstance(dofs, list) and dofs and all(isinstance(d, str) and d in DOF_NAMES for d in dofs)
+                and len(set(dofs)) == len(dofs)):
+            raise ModelError(f"{loc}.dofs = {dofs!r}: expected a list of distinct DOF names from {DOF_NAMES}")
         kind = t.get("kind", "body")
         if kind not in _BODY_KINDS:
             raise ModelError(f"{loc}: kind = {kind!r}; expected one of {', '.join(sorted(_BODY_KINDS))}")
@@ -412,6 +431,8 @@ def _mirrored(spec: Mapping, where: str) -> list[dict]:
         return [spec]
     right = dict(spec)
     for key in ("point", "point1", "point2"):
+        if key in spec and not (isinstance(spec[key], list) and len(spec[key]) == 3):
+            raise ModelError(f"{where}.{key} = {spec[key]!r}: expected a list of three numbers or expressions")
         if key in spec:
             right[key] = [spec[key][0], f"-({spec[key][1]})", spec[key][2]]
     return [{**spec, "name": spec["name"] + "_L"}, {**right, "name": spec["name"] + "_R"}]
@@ -423,9 +444,11 @@ def build_elements(tables: list[Mapping], params: ParameterSet, bodies: tuple[Bo
     by_name = {b.name: b for b in bodies}
     out: list[ForceElement] = []
     for i, t in enumerate(tables):
-        loc = f"{where}: elements[{i}]" + (f" ({t['name']})" if "name" in t else "")
+        loc = f"{where}: elements[{i}]" + (f" ({t['name']})" if isinstance(t, Mapping) and "name" in t else "")
+        if not isinstance(t, Mapping):
+            raise ModelError(f"{loc} = {t!r}: expected a table")
         etype = t.get("type")
-        if etype not in ELEMENT_BUILDERS:
+        if not isinstance(etype, str) or etype not in ELEMENT_BUILDERS:
             raise ModelError(f"{loc}: type = {etype!r}; known types are {', '.join(ELEMENT_BUILDERS)}"
                              + did_you_mean(str(etype), ELEMENT_BUILDERS))
         builder, allowed, required = ELEMENT_BUILDERS[etype]
