@@ -47,7 +47,7 @@ from pathlib import Path
 
 from ..case import VehicleSpec, read_toml
 from ..errors import CaseError
-from ..schema import check_gauge_mm, check_range, from_table, inclination_ratio, to_table
+from ..schema import check_file_name, check_gauge_mm, check_range, from_table, inclination_ratio, to_table
 from .route_case import RouteSpec, TurnoutSpec
 
 __all__ = ["ContactSpec", "FlexibleSpec", "IrregularitySpec", "OutputSpec", "RouteSpec", "RunCase", "RunSpec",
@@ -209,6 +209,9 @@ class VariantSpec:
     track: dict = field(default_factory=dict)
     irregularity: dict = field(default_factory=dict)
     run: dict = field(default_factory=dict)
+
+    def validate(self, where: str) -> None:
+        check_file_name(f"{where}.name", self.name)
 
 
 @dataclass(frozen=True)

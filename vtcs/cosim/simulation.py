@@ -345,6 +345,13 @@ class CoSimulation:
                              f"{V * chunk * dt:.1f} m; the track window lets the front wheelset run {free:.1f} m "
                              f"between window shifts (expected chunk_seconds <= {free / V:.3f} s)")
         total = int(round(distance / V / dt))
+        if self.irregularity is not None:     # refused, not extrapolated with its last slope
+            s_irr, rear = self.irregularity.s, self.s_route + float(self.ws[1].min())
+            need = self.s_route + V * total * dt + self._front
+            if s_irr[-1] < need or s_irr[0] > rear:
+                raise ModelError(f"co-simulation: the irregularity covers s = {s_irr[0]:.1f} .. {s_irr[-1]:.1f} m; "
+                                 f"this run needs {rear:.1f} .. {need:.1f} m (start {self.s_route:.1f} m, distance "
+                                 f"{distance:.1f} m, wheelsets {float(self.ws[1].min()):+.1f} .. {self._front:+.1f} m)")
         units = self.channel_units()
         meta = {"speed": V, "dt": dt, "distance": distance, **(attrs or {})}
         if resume is not None:

@@ -34,7 +34,7 @@ import numpy as np
 
 from ..case import CriticalSpeedSpec, VehicleSpec, read_toml
 from ..errors import CaseError
-from ..schema import from_table, to_table
+from ..schema import check_file_name, from_table, to_table
 
 __all__ = ["FigureSpec", "ParameterRange", "RootLocusPoints", "StudyHeader", "StudySpec", "load_study"]
 
@@ -51,6 +51,7 @@ class StudyHeader:
     design: str = "one_at_a_time"
 
     def validate(self, where: str) -> None:
+        check_file_name(f"{where}.name", self.name)
         if self.design not in DESIGNS:
             raise CaseError(f"{where}.design = {self.design!r}: expected one of {', '.join(DESIGNS)}")
         if self.analysis not in ANALYSES:
@@ -119,6 +120,7 @@ class FigureSpec:
     x: str = "value"
 
     def validate(self, where: str) -> None:
+        check_file_name(f"{where}.file", self.file, (".png", ".svg", ".pdf"))
         if self.x not in ("value", "relative"):
             raise CaseError(f"{where}.x = {self.x!r}: expected 'value' or 'relative'")
 

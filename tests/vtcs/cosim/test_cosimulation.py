@@ -73,6 +73,18 @@ def test_dt_above_the_track_stability_limit_is_refused(car, contact):
         CoSimulation(car, contact, tm, 50.0, dt=1e-4, track_substeps=1)
 
 
+def test_an_irregularity_shorter_than_the_run_is_refused_before_it_starts(car, contact):
+    # issue 19: a file shorter than the run was extrapolated with its last slope (bogie lateral
+    # RMS 0.058 instead of 0.018 m/s^2 against the same file padded)
+    from track.irregularity import generate
+
+    tm = track.SlabTrack.from_toml("crts2", elements_per_bay=2, rotational_mass_scale=2.0)
+    irr = generate("china-ballastless", 150.0, seed=1)           # s = 0 .. 150 m
+    sim = CoSimulation(car, contact, tm, 300 / 3.6, irregularity=irr, start=50.0)
+    with pytest.raises(ModelError, match=r"irregularity covers s = 0.0 .. 150.0 m; this run needs .* 2\d\d\.\d m"):
+        sim.run(200.0, progress=False)
+
+
 def test_chunk_longer_than_the_window_allows_is_named(car, contact):
     """Between window shifts the front wheelset must stay on the window: 1 s chunks at
     350 km/h on a 120 m window would run it off the end."""
@@ -113,6 +125,15 @@ def test_run_case_variants_merge_over_the_base(tmp_path):
     (("distance_m = 100.0", "distance_m = -1.0"), "distance_m = -1.0: must be > 0"),
     (("speed_kmh = 300.0", "speed_kmh = 300.0\ndt = 0.01"), "dt = 0.01: expected 0 < dt <= 1e-3 s"),
     (('name = "worn"', 'name = "standard"'), "variant names must be unique"),
+    # issue 19: these ran, or wrote outside the output folder
+    (('name = "worn"', 'name = "../../x"'), r"name = '../../x': expected a plain file name"),
+    (('name = "worn"', 'name = "/tmp/x"'), "expected a plain file name"),
+    (('wheel = "S1002"', 'wheel = "S1002"\nflange_back_mm = -1360.0'), r"flange_back_mm = -1360.0 mm: expected \(1315"),
+    (('wear_depth_mm = 1.0', 'wear_depth_mm = 1.0, wear_half_width_mm = 0.0'), "wear_half_width_mm = 0.0 mm"),
+    (("distance_m = 100.0", "distance_m = inf"), "distance_m = inf: expected a finite number"),
+    (("distance_m = 100.0", "distance_m = nan"), "distance_m = nan: expected a finite number"),
+    (('wheel = "S1002"', 'wheel = "S1002"\nn_strips = 0'), "n_strips = 0: expected"),
+    (("[run]", "[irregularity]\nwavelength_m = [120.0, 1.0]\n[run]"), "wavelength_m = \\[120.0, 1.0\\]"),
 ])
 def test_bad_run_cases_are_named(tmp_path, change, message):
     p = tmp_path / "case.toml"

@@ -131,6 +131,9 @@ class VariantSpec:
     damper_prefix: str = "yaw_damper"
 
     def validate(self, where: str) -> None:
+        from ...schema import check_file_name
+
+        check_file_name(f"{where}.name", self.name)
         _choice(where, "yaw_damper", self.yaw_damper, YAW_DAMPERS)
         if self.yaw_damper == "blowoff":
             _positive(where, blowoff_force_kN=self.blowoff_force_kN)
