@@ -8,10 +8,11 @@ from .route_contact import RouteContact
 from .route_supports import route_supports
 from .run_case import RunCase, load_run_case
 from .simulation import CoSimulation, OutputPoint
-from .wheel_rail import (DIAG_COLUMNS, FLAG_BEYOND_PROFILE, FLAG_INVALID_STATE, FLAG_LIFT, FLAG_RATIO_CLAMPED,
-                         REL_STATE, WheelRailError, WheelsetContactModel, WheelsetForces, wheelset_forces)
+from .wheel_rail import (DIAG_COLUMNS, FLAG_BEYOND_PROFILE, FLAG_INVALID_STATE, FLAG_LIFT, FLAG_OFF_TABLE,
+                         FLAG_RATIO_CLAMPED, REL_STATE, WheelRailError, WheelsetContactModel, WheelsetForces,
+                         wheelset_forces)
 
-__all__ = ["DIAG_COLUMNS", "FLAG_BEYOND_PROFILE", "FLAG_INVALID_STATE", "FLAG_LIFT", "FLAG_RATIO_CLAMPED",
+__all__ = ["DIAG_COLUMNS", "FLAG_BEYOND_PROFILE", "FLAG_INVALID_STATE", "FLAG_LIFT", "FLAG_OFF_TABLE", "FLAG_RATIO_CLAMPED",
            "REL_STATE", "CoSimulation", "OutputPoint", "RouteContact", "RunCase", "SimulationResult", "WheelRailError",
            "WheelsetContactModel", "WheelsetForces", "load_result", "load_run_case", "route_supports",
            "wheelset_forces"]

@@ -21,7 +21,7 @@ from numba import njit
 from vtcs.contact._geometry_kernels import table_lookup
 from vtcs.contact._kernels import STATUS_PATCH_AT_GRID_END, STATUS_RATIO_CLAMPED, _interp, kp_normal, patch_loads
 
-__all__ = ["DATA_FIELDS", "DIAG_COLUMNS", "FLAG_BEYOND_PROFILE", "FLAG_INVALID_STATE", "FLAG_LIFT",
+__all__ = ["DATA_FIELDS", "DIAG_COLUMNS", "FLAG_BEYOND_PROFILE", "FLAG_INVALID_STATE", "FLAG_LIFT", "FLAG_OFF_TABLE",
            "FLAG_RATIO_CLAMPED", "PARAMS", "add_wheel_loads", "contact_forces", "table_pose", "valid_state",
            "wheelset_forces"]
 
@@ -43,6 +43,9 @@ FLAG_LIFT = 1
 FLAG_BEYOND_PROFILE = 2
 FLAG_RATIO_CLAMPED = 4
 FLAG_INVALID_STATE = 8
+#: the relative lateral position or yaw lies beyond the contact table's grid (clamped to it): the
+#: flange climbed past the table, or the table is too narrow for the motion (a run stops, derailed)
+FLAG_OFF_TABLE = 16
 
 # table columns (vtcs.contact.contact_table.FIELDS)
 _C_Y_RAIL = 1
@@ -254,16 +257,16 @@ def valid_state(rel_state, V):
 @njit(cache=True)
 def table_pose(y_grid, yaw_grid, rel_state):
     """``(y, yaw, flags)``: the table query of a relative state, clamped to the grids
-    (:data:`FLAG_BEYOND_PROFILE` when clamped)."""
+    (:data:`FLAG_BEYOND_PROFILE` and :data:`FLAG_OFF_TABLE` when clamped)."""
     flags = 0
     y = rel_state[0]
     if y < y_grid[0] or y > y_grid[-1]:
         y = min(max(y, y_grid[0]), y_grid[-1])
-        flags = FLAG_BEYOND_PROFILE
+        flags = FLAG_BEYOND_PROFILE | FLAG_OFF_TABLE
     yaw = yaw_grid[0]
     if yaw_grid.shape[0] > 1:
         yaw = rel_state[3]
         if yaw < yaw_grid[0] or yaw > yaw_grid[-1]:
             yaw = min(max(yaw, yaw_grid[0]), yaw_grid[-1])
-            flags = FLAG_BEYOND_PROFILE
+            flags = FLAG_BEYOND_PROFILE | FLAG_OFF_TABLE
     return y, yaw, flags

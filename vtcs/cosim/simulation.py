@@ -26,7 +26,7 @@ from .result import SimulationResult, load_result
 from .result_file import ResultWriter
 from .static import static_wheelset_loads
 from .vehicle_integrator import VehicleIntegrator
-from .wheel_rail import DIAG_COLUMNS, FLAG_BEYOND_PROFILE
+from .wheel_rail import DIAG_COLUMNS, FLAG_OFF_TABLE
 
 __all__ = ["CoSimulation", "OutputPoint"]
 
@@ -123,6 +123,7 @@ class CoSimulation:
         self.ws = (cv.wheelset_dofs, x_off, z_ref, abs(half_track))
         self._diag_index = np.array([DIAG_COLUMNS.index("Q"), DIAG_COLUMNS.index("penetration")], dtype=np.int64)
         z_eq = self._equilibrium_heights()
+        self._check_contact_step(z_eq)
         rail_sag = self._static_track(z_eq)
         x0 = np.zeros(cv.n)
         x0[cv.wheelset_dofs[:, DOF_NAMES.index("z")]] = z_eq - z_ref - rail_sag
@@ -178,6 +179,31 @@ class CoSimulation:
                                  f"{load:.0f} N (check r0 against the wheel profile)")
             out[i] = brentq(lambda z, f=load: self._fz(z) - f, lo, hi, xtol=1e-12)
         return out
+
+    #: largest omega * dt of the wheel-rail contact spring on a rail node: the force is exchanged
+    #: once per step from predicted states (explicit), so its limit is the explicit one, 2
+    #: (docs/theory/cosimulation.md, "Time step")
+    CONTACT_OMEGA_DT = 2.0
+
+    def _check_contact_step(self, z_eq: np.ndarray) -> None:
+        """Refuse a time step at which the explicit exchange is unstable: the contact's vertical
+        tangent stiffness per wheel (at the static load) against the lightest rail node must keep
+        ``omega dt <= CONTACT_OMEGA_DT``, ``omega = sqrt(k / m_node)``.
+
+        The track's own stability check (which sets its sub-steps) does not see the contact spring;
+        measured on the 2-element bay mesh (rail node 9.9 kg, contact 1.6 GN/m per wheel):
+        ``omega dt`` 1.28 (dt = 1e-4 s) and 1.92 (1.5e-4 s) ran with the same wheel loads (35-74 kN),
+        2.57 (2e-4 s) gave 0 to 374 kN."""
+        sim, h = self.track.sim, 1e-7
+        k_wheel = max(-(self._fz(z + h) - self._fz(z - h)) / (4 * h) for z in z_eq)   # both wheels: / 2
+        m = sim.model
+        m_rail = float(m.matrices[0][m.rail_dof(0, np.arange(m.n_nodes), "w")].min())
+        omega = float(np.sqrt(k_wheel / m_rail))
+        if omega * self.dt > self.CONTACT_OMEGA_DT:
+            raise ModelError(f"co-simulation: dt = {self.dt:g} s is unstable for the wheel-rail exchange: the contact "
+                             f"stiffness {k_wheel:.3g} N/m per wheel on a rail node of {m_rail:.3g} kg gives omega dt = "
+                             f"{omega * self.dt:.2f} > {self.CONTACT_OMEGA_DT:g}; expected dt <= "
+                             f"{self.CONTACT_OMEGA_DT / omega:.3g} s")
 
     def _fz(self, z: float) -> float:
         return float(self.contact.forces(np.array([0.0, z, 0, 0, 0, 0, 0, 0]), self.speed).wheelset[2])
@@ -433,7 +459,7 @@ class CoSimulation:
     def _off_table(self, x: np.ndarray, diag: np.ndarray, t: np.ndarray) -> str:
         """Why the run must stop because a wheel left its contact table in these output rows
         (the flange climbed past the table, or the table is narrower than the motion), else ""."""
-        flags = diag[..., DIAG_COLUMNS.index("flags")].astype(np.int64) & FLAG_BEYOND_PROFILE
+        flags = diag[..., DIAG_COLUMNS.index("flags")].astype(np.int64) & FLAG_OFF_TABLE
         hit = np.argwhere(flags)
         if hit.size == 0:
             return ""

@@ -29,10 +29,10 @@ from vtcs.contact.kik_piotrowski import EPSILON_KP
 from vtcs.contact.wheel_contact import WheelContactModel
 
 from . import _wheel_rail_kernels as _k
-from ._wheel_rail_kernels import (DIAG_COLUMNS, FLAG_BEYOND_PROFILE, FLAG_INVALID_STATE, FLAG_LIFT,
+from ._wheel_rail_kernels import (DIAG_COLUMNS, FLAG_BEYOND_PROFILE, FLAG_INVALID_STATE, FLAG_LIFT, FLAG_OFF_TABLE,
                                   FLAG_RATIO_CLAMPED, wheelset_forces)
 
-__all__ = ["DEFAULT_TABLE_Y", "DIAG_COLUMNS", "FLAG_BEYOND_PROFILE", "FLAG_INVALID_STATE", "FLAG_LIFT",
+__all__ = ["DEFAULT_TABLE_Y", "DIAG_COLUMNS", "FLAG_BEYOND_PROFILE", "FLAG_INVALID_STATE", "FLAG_LIFT", "FLAG_OFF_TABLE",
            "FLAG_RATIO_CLAMPED", "REL_STATE", "WheelRailError", "WheelsetContactModel", "WheelsetForces",
            "wheelset_forces"]
 

@@ -85,6 +85,18 @@ def test_an_irregularity_shorter_than_the_run_is_refused_before_it_starts(car, c
         sim.run(200.0, progress=False)
 
 
+def test_dt_above_the_contact_exchange_limit_is_refused(car, contact):
+    """issue 19: dt = 5e-4 and 1e-3 s passed validation and diverged. The contact spring on a rail
+    node (2-element bays: 9.9 kg, 1.6 GN/m per wheel: omega = 12.8e3 rad/s) sets dt <= 2 / omega
+    = 1.56e-4 s (measured: 1.5e-4 s runs with the wheel loads of 1e-4 s, 2e-4 s does not)."""
+    tm = track.SlabTrack.from_toml("crts2", elements_per_bay=2, rotational_mass_scale=2.0)
+    for dt in (2e-4, 5e-4, 1e-3):
+        with pytest.raises(ModelError, match=r"unstable for the wheel-rail exchange: .* omega dt = .* expected "
+                                             r"dt <= 0.00015\d s"):
+            CoSimulation(car, contact, tm, 50.0, dt=dt)
+    CoSimulation(car, contact, tm, 50.0, dt=1.5e-4)
+
+
 def test_chunk_longer_than_the_window_allows_is_named(car, contact):
     """Between window shifts the front wheelset must stay on the window: 1 s chunks at
     350 km/h on a 120 m window would run it off the end."""
