@@ -24,6 +24,11 @@ _SUBMODULES = {"stability", "contact", "cosim", "integrators", "study", "results
 __all__ = ["__version__", *_LAZY, *sorted(_SUBMODULES)]
 
 
+def __dir__() -> list[str]:
+    """The module's names with the lazy ones, so ``dir(vtcs)`` and tab completion show them."""
+    return sorted(set(globals()) | set(__all__))
+
+
 def __getattr__(name: str):
     if name in _LAZY:
         module, attr = _LAZY[name]

@@ -35,8 +35,11 @@ def run(args: argparse.Namespace) -> int:
         for key, val in v.items():
             if key not in ("variant", "equivalent_conicity_3mm"):
                 print(f"  {key:34s} {val:.4g}" if isinstance(val, float) else f"  {key:34s} {val}")
+    if any("real_time_factor" in v for v in summary["variants"]):
+        print("  (real_time_factor: simulated time / wall time of the time loop of this run; > 1 is faster than "
+              "real time)")
     for r in runs:
-        print(f"wrote {r.path}")
+        print(f"{r.origin} {r.path}" + (" (a complete run of the same inputs)" if r.origin == "reused" else ""))
     for f in summary["figures"]:
         print(f"wrote {out / f}")
     return 0

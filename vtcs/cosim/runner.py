@@ -26,12 +26,14 @@ ROUTE_SLOTS = 4
 
 @dataclass(frozen=True)
 class VariantRun:
-    """A finished variant: its case, result and the equivalent conicity of its profiles."""
+    """A finished variant: its case, result, the equivalent conicity of its profiles and how its file
+    came to be: ``"written"``, ``"resumed"`` (continued from a checkpoint) or ``"reused"``."""
 
     case: RunCase
     result: object
     conicity_3mm: float
     path: Path
+    origin: str = "written"
 
 
 def _profiles(case: RunCase):
@@ -256,7 +258,7 @@ def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
             if progress:
                 print(f"{case.name}: {target} is a complete run of this case; reused (--rerun runs it again)",
                       file=sys.stderr)
-            runs.append(VariantRun(case, done, float(done.attrs["equivalent_conicity_3mm"]), target))
+            runs.append(VariantRun(case, done, float(done.attrs["equivalent_conicity_3mm"]), target, "reused"))
             continue
         sim, conicity = build_simulation(case, out_dir, table_cache_folder(case, path, table_cache))
         # after the build: a modal body built by it is an input of the run like a given one
@@ -281,7 +283,7 @@ def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
         res = sim.run(case.run.distance_m, path=target, output_dt=1.0 / case.run.output_rate_hz,
                       case_toml=case.to_toml(), attrs=attrs, progress=progress, resume=resume,
                       inputs_digest=inputs.digest, write_seconds=case.run.buffer_s)
-        runs.append(VariantRun(case, res, conicity, target))
+        runs.append(VariantRun(case, res, conicity, target, "written" if resume is None else "resumed"))
     if cases[0].route is not None and cases[0].route.turnouts:
         from .passage_report import passage_report
 

@@ -423,8 +423,8 @@ class CoSimulation:
                     for key, val in ch.items():
                         collected[key].append(val)
                 done += ran
-                if bar:
-                    bar.update(round(V * ran * dt))
+                if bar:      # from the position, not summed rounded increments (ended at 395 of 400 m)
+                    bar.update(round(V * done * dt) - bar.n)
                 if code != _kernels.OK:
                     status = "diverged"
                     message = self._divergence(integ.x, self.steps_done * dt, code, bad, limit)
