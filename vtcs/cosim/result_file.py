@@ -10,8 +10,10 @@ at most the rows of the buffer being written, and the memory stays constant in d
 
 When the run ends — complete, interrupted (Ctrl-C, SIGTERM), diverged or derailed — the parts
 are merged into the result file (atomically, root attribute ``status`` and ``message`` saying
-which end it was). A complete, diverged or derailed run removes its parts; an interrupted one
-keeps them, so that the same command resumes it (:func:`read_parts`).
+which end it was). A complete, diverged or derailed run removes its parts; an interrupted or
+failed one (a full disk, a folder that cannot be written) keeps them, so that the same command
+resumes it (:func:`read_parts`). If the merge itself fails, the parts stay and the result file
+is left as it was.
 """
 
 from __future__ import annotations
@@ -29,6 +31,8 @@ __all__ = ["PartsState", "ResultWriter", "parts_folder", "read_parts"]
 
 #: format tag of a part file
 PART_FORMAT = "vtcs-simulation-part-1"
+#: end states whose parts are kept, so that the same command resumes the run
+RESUMABLE = ("interrupted", "failed")
 
 
 def parts_folder(path: str | Path) -> Path:
@@ -162,6 +166,6 @@ class ResultWriter:
                     for name, ds in sets.items():
                         ds[row:row + n] = part["channels"][name][()]
                 row += n
-        if status != "interrupted":
+        if status not in RESUMABLE:
             shutil.rmtree(self.folder, ignore_errors=True)
         return self.path

@@ -436,8 +436,16 @@ class CoSimulation:
         except KeyboardInterrupt:
             status, message = "interrupted", f"interrupted at t = {self.steps_done * dt:.4f} s ({V * self.steps_done * dt:.1f} m)"
             raise
+        except BaseException as exc:   # a full disk, a bug: the file must not claim "complete"
+            status, message = "failed", f"stopped at t = {self.steps_done * dt:.4f} s: {type(exc).__name__}: {exc}"
+            raise
         finally:
-            flush()
+            try:
+                flush()
+            except OSError as exc:     # the write that failed already: keep the parts written before it
+                if status == "complete":
+                    status, message = "failed", f"stopped at t = {self.steps_done * dt:.4f} s: {exc}"
+                pending.clear()
             if bar:
                 bar.close()
             wall = _time.perf_counter() - t_wall

@@ -112,3 +112,31 @@ def test_killed_cli_run_resumes_bit_for_bit(tmp_path, rigid_car_case, reference,
     assert attrs["status"] == "complete" and not parts.exists()
     assert not [p for p in out.iterdir() if p.name.endswith(".tmp")]      # no orphan temporaries
     _assert_same(resumed, reference)
+
+
+@pytest.mark.slow
+def test_a_full_disk_ends_the_run_cleanly_and_the_run_resumes(tmp_path, rigid_car_case, reference, monkeypatch):
+    # issue 19: a full disk ended in 412 h5py errors and a segmentation fault, the file claiming
+    # 12,000 rows of which the last 3,808 were zeros. A write failing with ENOSPC at the 4th part:
+    import errno
+
+    from vtcs.cosim.result_file import ResultWriter
+
+    case = _case(tmp_path, rigid_car_case)
+    append = ResultWriter.append
+
+    def full_disk(self, *args, **kwargs):
+        if self.parts == 3:
+            raise OSError(errno.ENOSPC, "No space left on device")
+        return append(self, *args, **kwargs)
+
+    monkeypatch.setattr(ResultWriter, "append", full_disk)
+    with pytest.raises(OSError, match="No space left"):
+        run_case_file(case, tmp_path / "out", progress=False)
+    partial, attrs = _channels(tmp_path / "out" / "run.h5")
+    assert attrs["status"] == "failed" and "No space left" in attrs["message"]
+    np.testing.assert_array_equal(partial["time"], reference["time"][:partial["time"].size])   # no zero rows
+    assert partial["time"].size == 3 * 250 and np.all(np.diff(partial["time"]) > 0)
+    monkeypatch.setattr(ResultWriter, "append", append)       # space again: the same command resumes
+    run_case_file(case, tmp_path / "out", progress=False)
+    _assert_same(_channels(tmp_path / "out" / "run.h5")[0], reference)
