@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import sys
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -227,6 +228,21 @@ def finished_run(target: Path, case: RunCase, out_dir: Path | None = None):
     return (load_result(target), []) if not changes else (None, changes)
 
 
+def _kernels_ready() -> bool:
+    """True when the co-simulation kernel has a compiled version in this process or in numba's cache
+    (then nothing needs compiling before the first step)."""
+    from . import _kernels
+
+    if _kernels.cosim_chunk.signatures:
+        return True
+    cache = getattr(_kernels.cosim_chunk, "_cache", None)
+    folder = getattr(getattr(cache, "_cache_path", None), "__str__", lambda: "")()
+    try:
+        return bool(folder) and any(p.name.startswith("_kernels.cosim_chunk") for p in Path(folder).iterdir())
+    except OSError:
+        return False
+
+
 def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
                   distance_m: float | None = None, table_cache: str | Path | None = None,
                   rerun: bool = False) -> list[VariantRun]:
@@ -260,7 +276,15 @@ def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
                       file=sys.stderr)
             runs.append(VariantRun(case, done, float(done.attrs["equivalent_conicity_3mm"]), target, "reused"))
             continue
+        t_build = time.perf_counter()
+        if progress:
+            first = "" if _kernels_ready() else (" (first run in this environment: compiling the numba kernels, "
+                                                 "about 1-2 min; later runs load them from the cache)")
+            print(f"{case.name}: building vehicle, contact tables, track and static equilibrium{first}",
+                  file=sys.stderr, flush=True)
         sim, conicity = build_simulation(case, out_dir, table_cache_folder(case, path, table_cache))
+        if progress:
+            print(f"{case.name}: built in {time.perf_counter() - t_build:.1f} s", file=sys.stderr, flush=True)
         # after the build: a modal body built by it is an input of the run like a given one
         inputs = run_fingerprint(case, out_dir)
         attrs = {"variant": case.name, "equivalent_conicity_3mm": conicity, "input_fingerprint": inputs.to_json()}
