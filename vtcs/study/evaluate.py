@@ -84,4 +84,22 @@ def tasks_for(spec, points) -> list[PointTask]:
                       tol_ms=cs.tol_kmh * KMH)
     else:
         common.update(speeds_ms=tuple(v * KMH for v in spec.root_locus.speeds_kmh))
+    _check_bounds(common["vehicle"], base, points)
     return [PointTask(key=p.key, values=p.values, **common) for p in points]
+
+
+def _check_bounds(source: str, base, points) -> None:
+    """Refuse the study before any point runs if a point lies outside its parameters' bounds (they
+    failed one by one after the start before)."""
+    from ..errors import CaseError
+
+    params = _vehicle(source, base).parameters
+    bad = []
+    for p in points:
+        try:
+            params.with_values(**dict(p.values))
+        except ValueError as exc:
+            bad.append(str(exc))
+    if bad:
+        raise CaseError(f"study: {len(bad)} of {len(points)} points lie outside the bounds of their parameters, "
+                        f"e.g. {bad[0]}; narrow [[parameters]] lower/upper")

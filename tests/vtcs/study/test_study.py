@@ -138,11 +138,11 @@ def test_points_without_sbp_are_recorded_not_raised(tmp_path):
     assert all("no instability" in e for e in res.without_sbp.values())
 
 
-def test_points_that_cannot_be_built_are_failures(tmp_path):
+def test_points_that_cannot_be_built_stop_the_study_before_it_starts(tmp_path):
     text = STUDY.replace("lower = 0.05\nupper = 0.3", "lower = -0.3\nupper = 0.3")
-    res = run_study(study(tmp_path, text=text), tmp_path / "out", executor="serial", progress=False)
-    assert len(res.failures) == 1      # samples -0.3, 0, 0.3: only -0.3 is outside [0, 1]
-    assert all("conicity" in e for e in res.failures.values())
+    with pytest.raises(CaseError, match=r"1 of 6 points lie outside"):   # -0.3 is outside [0, 1]
+        run_study(study(tmp_path, text=text), tmp_path / "out", executor="serial", progress=False)
+    assert not (tmp_path / "out" / "study.h5").exists()
 
 
 @pytest.mark.slow
@@ -171,3 +171,17 @@ def test_process_pool_and_dask_give_the_serial_result(tmp_path):
 def test_bad_study_files(tmp_path, change, message):
     with pytest.raises(CaseError, match=message):
         study(tmp_path, text=STUDY.replace(*change))
+
+
+@pytest.mark.parametrize("lower, message", [(-0.05, r"lie outside the bounds .*conicity = -0.05"),
+                                            (0.0, None)])
+def test_points_outside_the_bounds_are_refused_before_the_study_starts(tmp_path, lower, message):
+    # issue 19: a range starting below 0 failed point by point after the study had started
+    from vtcs.study.evaluate import tasks_for
+
+    spec = study(tmp_path, text=STUDY.replace("lower = 0.05", f"lower = {lower}"))
+    if message is None:
+        assert len(tasks_for(spec, design_points(spec))) == 6
+    else:
+        with pytest.raises(CaseError, match=message):
+            tasks_for(spec, design_points(spec))
