@@ -53,6 +53,9 @@ def variant_summary(run) -> dict:
         out[f"floor_psd_peak_{key}_hz"] = welch_psd(a, fs, segment_s=seg).peak((4.0, 15.0))[0]
         if a.size / fs >= 5.0:     # Sperling needs whole 5 s windows (GB/T 5599)
             out[f"sperling_{key}"] = float(sperling_index(a, fs, key).index)
+        else:                      # said, not dropped without a word
+            out[f"sperling_{key}"] = (f"not computed: the steady record is {a.size / fs:.2f} s, shorter than one "
+                                      f"5 s Sperling window (GB/T 5599); run a longer distance")
     f0 = out.get("floor_psd_peak_vertical_hz", 8.0)
     out.update(_side_beams(res, keep, fs, f0))
     out.update(_dominant_mode(run, keep, fs, f0))
