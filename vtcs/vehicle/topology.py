@@ -87,8 +87,8 @@ def build_bodies(tables: list[Mapping], params: ParameterSet, where: str) -> tup
         loc = f"{where}: bodies[{i}]" + (f" ({t['name']})" if isinstance(t, Mapping) and "name" in t else "")
         _check_keys(t, _BODY_KEYS, {"name", "dofs", "mass", "position"}, loc)
         dofs = t["dofs"]
-        if not (isinstance(dofs, list) and dofs and all(isinstance(d, str) and d in DOF_NAMES for d in dofs)
-                and len(set(dofs)) == len(dofs)):
+        if not (isinstance(dofs, list) and all(isinstance(d, str) and d in DOF_NAMES for d in dofs)
+                and len(set(dofs)) == len(dofs)):   # empty: a flexible body with modal coordinates only
             raise ModelError(f"{loc}.dofs = {dofs!r}: expected a list of distinct DOF names from {DOF_NAMES}")
         kind = t.get("kind", "body")
         if kind not in _BODY_KINDS:
