@@ -316,6 +316,9 @@ def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
         from .report import diamond_report
 
         summary = diamond_report(runs, out_dir)
+    from .summary_units import summary_units
+
+    summary["units"] = summary_units(summary)
     with atomic_output(out_dir / "summary.json") as tmp:
         tmp.write_text(json.dumps(summary, indent=2))
     return runs

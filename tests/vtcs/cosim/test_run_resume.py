@@ -37,6 +37,11 @@ def test_complete_variants_are_reused_and_changed_or_unfinished_ones_rerun(tmp_p
     assert {r.case.name: h5py.File(r.path, "r").attrs["created"] for r in again} == stamp
     assert [r.conicity_3mm for r in again] == [r.conicity_3mm for r in first]
     assert (out / "summary.json").is_file()
+    import json
+
+    summary = json.loads((out / "summary.json").read_text())        # issue 16: units for every number
+    assert set(summary["units"]) == {k for v in summary["variants"] for k in v}
+    assert summary["units"]["floor_rms_vertical"] == "m/s^2" and summary["units"]["speed_kmh"] == "km/h"
 
     with h5py.File(out / "worn.h5", "r+") as h5:         # an interrupted file is run again
         h5.attrs["status"] = "interrupted"
@@ -114,3 +119,14 @@ def test_the_fingerprint_names_each_changed_input(tmp_path):
     for junk in ("", "{}", "[1]", '{"parts": {"case": 3}}', b"\x80\x04pickle"):
         assert Fingerprint.from_json(junk) is None
     assert a.changes(None) == ["the stored result records no input fingerprint"]
+
+
+def test_every_passage_report_key_has_a_unit():
+    from vtcs.cosim.summary_units import summary_units
+
+    keys = ["floor_peak_vertical", "floor_peak_lateral_band", "wheelset1_left_Q_min", "wheelset1_right_Y_max_abs",
+            "route_tables_mb", "route_build_seconds", "route_table_cache_hits", "sperling_vertical"]
+    units = summary_units({"variants": [dict.fromkeys(keys, 0.0)]})
+    assert [units[k] for k in keys] == ["m/s^2", "m/s^2", "N", "N", "MB", "s", "1", "1"]
+    with pytest.raises(KeyError, match="no unit rule"):
+        summary_units({"variants": [{"mystery": 1.0}]})
