@@ -273,7 +273,13 @@ def run_bifurcation_case(case, out_dir, executor: str = "process", workers: int 
     toml = case.to_toml()
     results = []
     for variant in case.variants:
+        t = time.perf_counter()
+        if progress:
+            print(f"  {variant.name}: building the model (contact functions: a KP fit takes seconds; the first run "
+                  f"in an environment also compiles the kernels)", flush=True)
         model = build_model(case, variant)
+        if progress:
+            print(f"  {variant.name}: model built in {time.perf_counter() - t:.1f} s", flush=True)
         summary = {"case": case.name, "variant": variant.name, "model": repr(model)}
         t = time.perf_counter()
         series, computed = ([], 0) if case.brute_force is None else _brute_force(
@@ -283,6 +289,9 @@ def run_bifurcation_case(case, out_dir, executor: str = "process", workers: int 
         summary["brute_force"] = {s.name: [(a.parameter / KMH, a.kind, float(np.max(a.amplitude)) * 1e3)
                                            for a in s.attractors] for s in series}
         t = time.perf_counter()
+        if progress and case.path_following is not None:
+            print(f"  {variant.name}: path-following from {case.path_following.start} (at most "
+                  f"{case.path_following.max_points} points per branch)", flush=True)
         branches, summary["path_following"] = ([], {}) if case.path_following is None else _path_following(
             case, model, series)
         summary["path_following_s"] = time.perf_counter() - t
