@@ -433,6 +433,7 @@ class CoSimulation:
                 if off_table:
                     status, message = "derailed", off_table
                     break
+            flush()     # the last buffer: a failed write here fails the run like any other
         except KeyboardInterrupt:
             status, message = "interrupted", f"interrupted at t = {self.steps_done * dt:.4f} s ({V * self.steps_done * dt:.1f} m)"
             raise
@@ -440,11 +441,9 @@ class CoSimulation:
             status, message = "failed", f"stopped at t = {self.steps_done * dt:.4f} s: {type(exc).__name__}: {exc}"
             raise
         finally:
-            try:
+            try:        # after an interrupt or an error: what is pending, if it can still be written
                 flush()
-            except OSError as exc:     # the write that failed already: keep the parts written before it
-                if status == "complete":
-                    status, message = "failed", f"stopped at t = {self.steps_done * dt:.4f} s: {exc}"
+            except OSError:
                 pending.clear()
             if bar:
                 bar.close()
