@@ -61,7 +61,7 @@ def read_parts(path: str | Path, inputs_digest: str, channels: dict[str, str]) -
         return None, "no parts of an unfinished run"
     for tmp in folder.glob(".*.tmp"):
         tmp.unlink(missing_ok=True)
-    rows, state, k = 0, None, 0
+    rows, t_end, k = 0, 0.0, 0
     while (folder / f"part-{k:05d}.h5").is_file():
         try:
             with h5py.File(folder / f"part-{k:05d}.h5", "r") as h5:
@@ -70,18 +70,20 @@ def read_parts(path: str | Path, inputs_digest: str, channels: dict[str, str]) -
                 if not all(name in h5["channels"] for name in channels) or h5.attrs.get("first_row") != rows:
                     return None, f"the parts in {folder} hold other channels or rows"
                 n = h5["time"].shape[0]
-                t_end = float(h5["time"][-1]) if n else 0.0
-                cp = {name: ds[()] for name, ds in h5["checkpoint"].items()}
+                t_end = float(h5["time"][-1]) if n else t_end
         except (OSError, KeyError) as err:
             for later in sorted(folder.glob("part-*.h5"))[k:]:
                 later.unlink()
-            if state is None:
-                return None, f"{folder / f'part-{k:05d}.h5'} cannot be read ({err})"
+            if k == 0:
+                return None, f"{folder / 'part-00000.h5'} cannot be read ({err})"
             break
         rows += n
         k += 1
-        state = PartsState(k, rows, t_end, cp)
-    return (state, "") if state is not None else (None, f"no part in {folder}")
+    if k == 0:
+        return None, f"no part in {folder}"
+    with h5py.File(folder / f"part-{k - 1:05d}.h5", "r") as h5:   # the state at the last good row
+        checkpoint = {name: ds[()] for name, ds in h5["checkpoint"].items()}
+    return PartsState(k, rows, t_end, checkpoint), ""
 
 
 class ResultWriter:
