@@ -57,6 +57,12 @@ def _half_head(arcs, depth: float, step: float) -> tuple[np.ndarray, np.ndarray]
     return np.concatenate(ys), np.concatenate(zs)
 
 
+def rail_name(name: str) -> str | None:
+    """The shipped rail head ``name`` stands for (``"60E1"``, ``"60E2"``; ``"UIC60"`` is 60E1), or None."""
+    key = {"UIC60": "60E1"}.get(name.upper(), name.upper())
+    return key if key in RAIL_ARCS else None
+
+
 def rail_profile(name: str, depth: float = 0.035, step: float = 2e-4) -> Profile:
     """A new rail head profile from its arc definition, vertical (not inclined).
 
@@ -68,8 +74,8 @@ def rail_profile(name: str, depth: float = 0.035, step: float = 2e-4) -> Profile
     step : float
         Point spacing along the profile [m].
     """
-    key = {"UIC60": "60E1"}.get(name.upper(), name.upper())
-    if key not in RAIL_ARCS:
+    key = rail_name(name)
+    if key is None:
         raise ProfileError(f"rail profile {name!r}: unknown; known are {sorted(RAIL_ARCS)} and 'UIC60' "
                            "(CHN60 has no public coordinate data; read a measured file instead)")
     y, z = _half_head(RAIL_ARCS[key], depth, step)

@@ -37,21 +37,36 @@ class VariantRun:
     origin: str = "written"
 
 
+def _profile_files(case: RunCase) -> dict[str, Path]:
+    """The profile files a case's ``[contact]`` reads, by role; a named profile (S1002, hollow_worn,
+    60E1) is generated, not read."""
+    from track.profiles import rail_name
+
+    from ..contact.wheel_profiles import WHEEL_PROFILES
+
+    c, files = case.contact, {}
+    if c.wheel.lower() != "hollow_worn" and c.wheel.upper() not in WHEEL_PROFILES:
+        files["wheel profile"] = Path(c.wheel)
+    if rail_name(c.rail) is None:
+        files["rail profile"] = Path(c.rail)
+    return files
+
+
 def _profiles(case: RunCase):
     from track.profiles import rail_profile, read_profile
 
     from ..contact import hollow_worn_wheel, wheel_profile
 
-    c = case.contact
+    c, files = case.contact, _profile_files(case)
     if c.wheel.lower() == "hollow_worn":
         wheel = hollow_worn_wheel(wheel_profile("S1002"), depth=c.wear_depth_mm * 1e-3,
                                   half_width=c.wear_half_width_mm * 1e-3)
     else:
-        wheel = wheel_profile(c.wheel)
-    try:
+        wheel = wheel_profile(c.wheel)      # a name, or the file of _profile_files (with its errors)
+    if "rail profile" in files:
+        rail = read_profile(files["rail profile"], kind="rail", units="mm")
+    else:
         rail = rail_profile(c.rail)
-    except ValueError:
-        rail = read_profile(c.rail, kind="rail", units="mm")
     return wheel, rail
 
 
@@ -183,19 +198,11 @@ def run_fingerprint(case: RunCase, out_dir: Path):
     """The :class:`~vtcs.results.fingerprint.Fingerprint` of one variant: its resolved case, the code,
     and the content of every file it reads (vehicle set, modal body, profile files, track parameter
     file, irregularity file)."""
-    from track.profiles import RAIL_ARCS
-
-    from ..contact.wheel_profiles import WHEEL_PROFILES
     from ..results.fingerprint import fingerprint
     from ..vehicle import vehicle_files
 
-    c = case.contact
-    files: dict[str, Path | None] = dict(vehicle_files(case.vehicle.name))
-    files["modal body"] = _modal_body_path(case, out_dir)
-    if c.wheel.upper() not in WHEEL_PROFILES and c.wheel.lower() != "hollow_worn":
-        files["wheel profile"] = Path(c.wheel)
-    if {"UIC60": "60E1"}.get(c.rail.upper(), c.rail.upper()) not in RAIL_ARCS:
-        files["rail profile"] = Path(c.rail)
+    files: dict[str, Path | None] = {**vehicle_files(case.vehicle.name), **_profile_files(case),
+                                     "modal body": _modal_body_path(case, out_dir)}
     if case.track.name.endswith(".toml"):
         files["track parameters"] = Path(case.track.name)
     if case.irregularity.file:
@@ -226,21 +233,6 @@ def finished_run(target: Path, case: RunCase, out_dir: Path | None = None):
     now = run_fingerprint(case, target.parent if out_dir is None else out_dir)
     changes = now.changes(Fingerprint.from_json(attrs.get("input_fingerprint", "")))
     return (load_result(target), []) if not changes else (None, changes)
-
-
-def _kernels_ready() -> bool:
-    """True when the co-simulation kernel has a compiled version in this process or in numba's cache
-    (then nothing needs compiling before the first step)."""
-    from . import _kernels
-
-    if _kernels.cosim_chunk.signatures:
-        return True
-    cache = getattr(_kernels.cosim_chunk, "_cache", None)
-    folder = getattr(getattr(cache, "_cache_path", None), "__str__", lambda: "")()
-    try:
-        return bool(folder) and any(p.name.startswith("_kernels.cosim_chunk") for p in Path(folder).iterdir())
-    except OSError:
-        return False
 
 
 def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
@@ -278,9 +270,8 @@ def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
             continue
         t_build = time.perf_counter()
         if progress:
-            first = "" if _kernels_ready() else (" (first run in this environment: compiling the numba kernels, "
-                                                 "about 1-2 min; later runs load them from the cache)")
-            print(f"{case.name}: building vehicle, contact tables, track and static equilibrium{first}",
+            print(f"{case.name}: building vehicle, contact tables, track and static equilibrium (the first run in an "
+                  f"environment also compiles the numba kernels, about 1-2 min; later runs load them from the cache)",
                   file=sys.stderr, flush=True)
         sim, conicity = build_simulation(case, out_dir, table_cache_folder(case, path, table_cache))
         if progress:
