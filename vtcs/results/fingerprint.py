@@ -89,11 +89,6 @@ class Fingerprint:
         """One SHA-256 (hex) over all parts."""
         return _text_digest(json.dumps(dict(sorted(self.parts.items()))))
 
-    @property
-    def key(self) -> str:
-        """The first 16 hex digits of :attr:`digest` (folder tags, file attributes)."""
-        return self.digest[:16]
-
     def to_json(self) -> str:
         """The parts and sources as a JSON object (stored with a result)."""
         return json.dumps({"parts": dict(sorted(self.parts.items())), "sources": dict(self.sources)}, sort_keys=True)
@@ -120,8 +115,8 @@ class Fingerprint:
             return ["the stored result records no input fingerprint"]
         out = []
         for k in sorted(set(self.parts) | set(stored.parts)):
-            where = f" ({self.sources.get(k) or stored.sources.get(k)})" if (self.sources.get(k) or
-                                                                              stored.sources.get(k)) else ""
+            source = self.sources.get(k) or stored.sources.get(k)
+            where = f" ({source})" if source else ""
             if k not in stored.parts:
                 out.append(f"the {k} is a new input{where}")
             elif k not in self.parts:
@@ -138,8 +133,7 @@ class Fingerprint:
         return out
 
 
-def fingerprint(case: str, files: Mapping[str, str | os.PathLike | None] | None = None,
-                values: Mapping[str, object] | None = None) -> Fingerprint:
+def fingerprint(case: str, files: Mapping[str, str | os.PathLike | None] | None = None) -> Fingerprint:
     """The fingerprint of a computation.
 
     Parameters
@@ -149,8 +143,6 @@ def fingerprint(case: str, files: Mapping[str, str | os.PathLike | None] | None 
     files : mapping, optional
         ``role -> path`` of every file the computation reads (None entries are skipped); a path
         that does not exist is recorded as missing.
-    values : mapping, optional
-        ``role -> JSON-serialisable value`` of further inputs that are not files.
 
     Returns
     -------
@@ -163,6 +155,4 @@ def fingerprint(case: str, files: Mapping[str, str | os.PathLike | None] | None 
             continue
         parts[role] = file_digest(path)
         sources[role] = str(path)
-    for role, value in (values or {}).items():
-        parts[role] = _text_digest(json.dumps(value, sort_keys=True, default=str))
     return Fingerprint(parts, sources)

@@ -122,6 +122,7 @@ def run_study(spec: StudySpec, out_dir: str | Path, executor: str = "process", w
         from tqdm import tqdm
 
         bar = tqdm(total=len(tasks), initial=len(tasks) - len(todo), desc=spec.study.name, unit="pt")
+
     def rewrite():
         write_points(path, records, series, toml, inputs, spec.study.analysis)
         journal.clear()

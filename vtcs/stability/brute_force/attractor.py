@@ -20,6 +20,8 @@ __all__ = ["ATTRACTOR_KINDS", "Attractor", "AttractorSettings", "find_attractor"
 ATTRACTOR_KINDS = ("stationary", "periodic", "quasi_periodic", "irregular", "transient")
 #: array fields of :class:`Attractor` (stored as nested lists by :meth:`Attractor.to_dict`)
 _ARRAY_FIELDS = ("final_state", "amplitude", "section", "spectral_lines")
+#: float fields of :class:`Attractor`
+_SCALAR_FIELDS = ("parameter", "t_end", "period", "frequency", "line_fraction", "lyapunov")
 
 
 @dataclass(frozen=True)
@@ -175,11 +177,10 @@ class Attractor:
     def to_dict(self) -> dict:
         """Plain JSON-serialisable data (numbers, strings, nested lists): a resume file holds data,
         never code (:meth:`from_dict` reads it back exactly: float64 values round-trip)."""
-        out = {}
-        for name in self.__dataclass_fields__:
-            v = getattr(self, name)
-            out[name] = (np.asarray(v, dtype=float).tolist() if name in _ARRAY_FIELDS else list(v) if name == "outputs"
-                         else v if isinstance(v, str | bool) else int(v) if name == "maxima_per_period" else float(v))
+        out = {name: np.asarray(getattr(self, name), dtype=float).tolist() for name in _ARRAY_FIELDS}
+        out.update(kind=self.kind, reason=self.reason, reached=bool(self.reached), outputs=[int(i) for i in self.outputs],
+                   maxima_per_period=int(self.maxima_per_period))
+        out.update({name: float(getattr(self, name)) for name in _SCALAR_FIELDS})
         return out
 
     @classmethod
@@ -198,8 +199,7 @@ class Attractor:
             values["section"] = values["section"].reshape(-1, len(data["outputs"])) if values["section"].size else \
                 np.zeros((0, 0))
             values["outputs"] = tuple(int(i) for i in data["outputs"])
-            scalars = {k: float(data[k]) for k in ("parameter", "t_end", "period", "frequency", "line_fraction",
-                                                     "lyapunov")}
+            scalars = {k: float(data[k]) for k in _SCALAR_FIELDS}
             mpp = int(data["maxima_per_period"])
         except (TypeError, ValueError) as err:
             raise StabilityError(f"{where}: {err}") from None
