@@ -162,11 +162,11 @@ def test_mutated_input_is_loaded_or_refused_with_a_user_error(kind, tmp_path_fac
         except USER_ERRORS as err:
             assert str(err), f"{kind}: {what}: refused with an empty message"
             seen["refused"] += 1
-            return
         except Exception as err:     # noqa: BLE001 - that is what is being looked for
             raise AssertionError(f"{kind}: {what}: internal error {type(err).__name__}: {err}") from err
-        assert not non_finite, f"{kind}: {what}: a non-finite number was accepted"
-        seen["loaded"] += 1
+        else:
+            assert not non_finite, f"{kind}: {what}: a non-finite number was accepted"
+            seen["loaded"] += 1
 
     check()
     assert seen["refused"] > 0 and seen["loaded"] > 0, seen

@@ -7,9 +7,11 @@ import re
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
-#: a path to ``shared/`` beside the checkout, in any spelling the code or docs could use
-OUTSIDE = re.compile(r"""(\.\./|/work/)shared\b|\bshared/(seeds|data)\b|["']\.\.["']\s*[,/]\s*["']shared["']|"""
-                     r"""/\s*["']shared["']\s*/""")
+#: the folder's name, assembled so that this file does not name it itself
+NAME = "sha" + "red"
+#: a path to that folder beside the checkout, in any spelling the code or docs could use
+OUTSIDE = re.compile(rf"""(\.\./|/work/){NAME}\b|\b{NAME}/(seeds|data)\b|["']\.\.["']\s*[,/]\s*["']{NAME}["']|"""
+                     rf"""/\s*["']{NAME}["']\s*/""")
 SKIP_DIRS = {"results", "__pycache__", "build", "dist"}
 TEXT = {".py", ".md", ".toml", ".txt", ".cfg", ".ini", ".json", ".yaml", ".yml", ".sh", ".csv", ""}
 
@@ -26,8 +28,6 @@ def _project_files():
 def test_no_file_names_a_folder_beside_the_checkout():
     hits = []
     for rel, path in _project_files():
-        if rel == Path(__file__).relative_to(REPO):
-            continue
         text = path.read_text(errors="replace")
         hits += [f"{rel}:{text.count(chr(10), 0, m.start()) + 1}: {m.group(0)!r}" for m in OUTSIDE.finditer(text)]
     assert not hits, "project files point outside the checkout:\n" + "\n".join(hits)
@@ -35,10 +35,10 @@ def test_no_file_names_a_folder_beside_the_checkout():
 
 def test_the_pattern_catches_the_old_spellings():
     # the spellings that were in the project before the data moved in (issue 16)
-    for bad in ('Path(__file__).parents[3] / ".." / "shared" / "data"', "see ../shared/CONVENTIONS.md",
-                "/work/shared/FIELD-NOTES.md", "(shared/seeds/002_*.txt)", "`shared/data/README.md`"):
+    for bad in (f'Path(__file__).parents[3] / ".." / "{NAME}" / "data"', f"see ../{NAME}/CONVENTIONS.md",
+                f"/work/{NAME}/FIELD-NOTES.md", f"({NAME}/seeds/002_*.txt)", f"`{NAME}/data/README.md`"):
         assert OUTSIDE.search(bad), bad
-    assert not OUTSIDE.search("load shared equally; shared memory; a shared 2-core machine")
+    assert not OUTSIDE.search(f"load {NAME} equally; {NAME} memory; a {NAME} 2-core machine")
 
 
 def test_reference_data_ship_with_their_licence_notices():

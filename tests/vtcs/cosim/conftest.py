@@ -31,11 +31,19 @@ point = [0.0, 1.0, 0.89]
 """
 
 
+def _run_section(distance_m: float, speed_kmh: float = 300.0, settle_m: float = 10.0, **more) -> str:
+    lines = [f"speed_kmh = {speed_kmh!r}", f"distance_m = {distance_m!r}", f"settle_m = {settle_m!r}"]
+    return "\n[run]\n" + "\n".join(lines + [f"{k} = {v!r}" for k, v in more.items()]) + "\n"
+
+
 @pytest.fixture(scope="session")
 def rigid_car_case():
-    """``rigid_car_case(title, extra)``: the text of :data:`RIGID_CAR_CASE` with a title and further tables."""
+    """``rigid_car_case(title, extra)``: the text of :data:`RIGID_CAR_CASE` with a title and further
+    tables; ``rigid_car_case.run(distance_m, speed_kmh=300, settle_m=10, **keys)`` is the text of a
+    short ``[run]`` table."""
     def make(title: str, extra: str) -> str:
         return f'title = "{title}"\n' + RIGID_CAR_CASE + extra
+    make.run = _run_section
     return make
 
 

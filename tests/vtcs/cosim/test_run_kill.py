@@ -15,13 +15,7 @@ import pytest
 from vtcs.cosim.result_file import parts_folder
 from vtcs.cosim.runner import run_case_file
 
-EXTRA = """
-[run]
-speed_kmh = 100.0
-distance_m = 60.0
-settle_m = 10.0
-buffer_s = 0.05
-
+IRREGULARITY = """
 [irregularity]
 spectrum = "china-ballastless"
 seed = 5
@@ -29,7 +23,7 @@ seed = 5
 
 
 def _case(tmp_path, rigid_car_case):
-    text = rigid_car_case("resume probe", EXTRA).replace('[irregularity]\nspectrum = "none"\n', "")
+    text = rigid_car_case("resume probe", rigid_car_case.run(60.0, speed_kmh=100.0, buffer_s=0.05) + IRREGULARITY).replace('[irregularity]\nspectrum = "none"\n', "")
     path = tmp_path / "case.toml"
     path.write_text(text)
     return path

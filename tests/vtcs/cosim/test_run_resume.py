@@ -7,12 +7,7 @@ import pytest
 from vtcs.cosim.runner import run_case_file
 from vtcs.results import read_attrs
 
-EXTRA = """
-[run]
-speed_kmh = 300.0
-distance_m = 40.0
-settle_m = 10.0
-
+VARIANTS = """
 [[variants]]
 name = "standard"
 
@@ -24,7 +19,7 @@ contact = { wheel = "hollow_worn" }
 
 @pytest.mark.slow
 def test_complete_variants_are_reused_and_changed_or_unfinished_ones_rerun(tmp_path, capsys, rigid_car_case):
-    CASE = rigid_car_case("rigid car, plain line, two variants, short", EXTRA)
+    CASE = rigid_car_case("rigid car, plain line, two variants, short", rigid_car_case.run(40.0) + VARIANTS)
     case = tmp_path / "case.toml"
     case.write_text(CASE)
     out = tmp_path / "out"
@@ -60,14 +55,6 @@ def test_complete_variants_are_reused_and_changed_or_unfinished_ones_rerun(tmp_p
     assert [r.result.time.size for r in rerun] == [r.result.time.size for r in reused]
 
 
-STALE = """
-[run]
-speed_kmh = 300.0
-distance_m = 30.0
-settle_m = 10.0
-"""
-
-
 @pytest.mark.slow
 def test_a_result_is_not_reused_after_a_file_it_read_changed(tmp_path, capsys, rigid_car_case):
     # issue 19: the reuse key was the vehicle's name; a user's vehicle folder edited in place (carbody
@@ -79,7 +66,7 @@ def test_a_result_is_not_reused_after_a_file_it_read_changed(tmp_path, capsys, r
     car = tmp_path / "my_trailer"
     shutil.copytree(vehicle_folder("crh_trailer"), car)
     case = tmp_path / "case.toml"
-    case.write_text(rigid_car_case("stale probe", STALE).replace('name = "crh_trailer"', f'name = "{car}"'))
+    case.write_text(rigid_car_case("stale probe", rigid_car_case.run(30.0)).replace('name = "crh_trailer"', f'name = "{car}"'))
     out = tmp_path / "out"
     first = run_case_file(case, out, progress=False)[0]
     created = read_attrs(first.path)["created"]

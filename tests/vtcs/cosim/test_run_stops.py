@@ -7,13 +7,6 @@ import pytest
 from vtcs.cli import main
 from vtcs.errors import DerailmentError
 
-EXTRA = """
-[run]
-speed_kmh = 300.0
-distance_m = 40.0
-settle_m = 10.0
-"""
-
 
 @pytest.mark.slow
 def test_a_wheel_off_its_table_ends_the_run_as_derailed(tmp_path, capsys, rigid_car_case):
@@ -21,7 +14,7 @@ def test_a_wheel_off_its_table_ends_the_run_as_derailed(tmp_path, capsys, rigid_
     # of +-0.5 mm under a hollow-worn wheel on an irregular track makes the wheels leave it at once.
     from vtcs.cosim.runner import run_case_file
 
-    text = rigid_car_case("off the table", EXTRA).replace("table_half_width_mm = 8.0", "table_half_width_mm = 0.5")
+    text = rigid_car_case("off the table", rigid_car_case.run(40.0)).replace("table_half_width_mm = 8.0", "table_half_width_mm = 0.5")
     text = text.replace('spectrum = "none"', 'spectrum = "china-ballastless"\nseed = 3')
     case = tmp_path / "case.toml"
     case.write_text(text)
