@@ -38,10 +38,14 @@ from .wheel_rail import (
     WheelsetForces,
 )
 
-__all__ = ["RouteContact", "plain_route_data"]
+__all__ = ["ROUTE_WORK", "RouteContact", "plain_route_data"]
 
 #: lateral displacements [m] at which the rigid wheel heights decide the station refinement
 PROBE_Y = (-0.006, -0.003, 0.0, 0.003, 0.006)
+
+
+#: index of the first working array of route kernel data (before it: stations and tables)
+ROUTE_WORK = 5
 
 
 def plain_route_data() -> tuple:

@@ -24,6 +24,7 @@ from .chunk_rows import output_rows, stored_rows
 from .compiled import compile_vehicle
 from .result import SimulationResult, load_result
 from .result_file import ResultWriter
+from .route_contact import ROUTE_WORK
 from .static import static_wheelset_loads
 from .vehicle_integrator import VehicleIntegrator
 from .wheel_rail import DIAG_COLUMNS, FLAG_OFF_TABLE
@@ -295,9 +296,6 @@ class CoSimulation:
         return out
 
     # -- checkpoints -------------------------------------------------------------------------
-    #: slots of the contact / route kernel data that are working arrays (the rest are tables)
-    _CONTACT_WORK, _ROUTE_WORK = 10, 5
-
     def checkpoint(self, chunk_steps: int) -> dict[str, np.ndarray]:
         """Everything that changes while the simulation runs, at the current step: the vehicle
         integrator's state and history, the track window's state and position, the working
@@ -311,9 +309,9 @@ class CoSimulation:
               "sim_shifts": np.int64(sim.shifts), "sim_substeps": np.int64(sim.substeps)}
         for i, arr in enumerate(self.integrator.state):
             cp[f"vehicle_{i}"] = arr.copy()
-        for i, arr in enumerate(self.contact.kernel_data[self._CONTACT_WORK:]):
+        for i, arr in enumerate(self.contact.kernel_data[self.contact.KERNEL_WORK:]):
             cp[f"contact_{i}"] = arr.copy()
-        for i, arr in enumerate(self.route_data[self._ROUTE_WORK:]):
+        for i, arr in enumerate(self.route_data[ROUTE_WORK:]):
             cp[f"route_{i}"] = arr.copy()
         return cp
 
@@ -331,9 +329,9 @@ class CoSimulation:
                              f"{int(cp['sim_shifts'])}, {int(cp['sim_substeps'])}: not the same simulation")
         for i, arr in enumerate(self.integrator.state):
             arr[...] = cp[f"vehicle_{i}"]
-        for i, arr in enumerate(self.contact.kernel_data[self._CONTACT_WORK:]):
+        for i, arr in enumerate(self.contact.kernel_data[self.contact.KERNEL_WORK:]):
             arr[...] = cp[f"contact_{i}"]
-        for i, arr in enumerate(self.route_data[self._ROUTE_WORK:]):
+        for i, arr in enumerate(self.route_data[ROUTE_WORK:]):
             arr[...] = cp[f"route_{i}"]
         self.integrator.n_hist = int(cp["n_hist"])
         self.track.started[...] = cp["track_started"]

@@ -185,8 +185,13 @@ class WheelsetContactModel:
         object.__setattr__(model, "kernel_data", model.new_kernel_data())
         return model
 
+    #: index of the first working array in :meth:`new_kernel_data` (before it: read-only tables);
+    #: a checkpoint of a run saves the working arrays (``CoSimulation.checkpoint``)
+    KERNEL_WORK = 10
+
     def new_kernel_data(self) -> tuple:
-        """A fresh kernel-data tuple (shared read-only tables, own scratch arrays)."""
+        """A fresh kernel-data tuple (shared read-only tables from 0, own scratch arrays from
+        :attr:`KERNEL_WORK`)."""
         w, t = self.wheel, self.table
         y_grid, yaw_grid, data, present, scalars = t.kernel_arrays
         n_s = t.separation.shape[-1]
