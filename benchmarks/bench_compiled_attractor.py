@@ -40,12 +40,13 @@ def run(m, speed: float, integrator: str, max_time: float):
 
 def full_yd12() -> dict:
     """Brute-force part of the full railhunt17 case, variant YD12, serial (one process)."""
-    from vtcs.stability.vehicle_nonlinear.case import load_bifurcation_case
+    from vtcs.cases import load_case
     from vtcs.stability.vehicle_nonlinear.run_case import run_bifurcation_case
 
     path = Path(__file__).parents[1] / "examples" / "bifurcation" / "cases" / "railhunt17_s1002_full.toml"
-    case = load_bifurcation_case(path)
-    case = replace(case, variants=[v for v in case.variants if v.name == "YD12"], path_following=None)
+    case = load_case(path)
+    case = replace(case, variants=[v for v in case.variants if v["name"] == "YD12"],
+                   bifurcation=replace(case.bifurcation, path_following=None))
     with tempfile.TemporaryDirectory() as out:
         t = time.process_time()
         res = run_bifurcation_case(case, out, executor="serial", progress=False)[0]

@@ -63,16 +63,16 @@ def measure(car, cells: int, per_bay: int, scale: float, distance: float = 100.0
 def measure_case(case_file: str, modal_dir: str, distance: float | None) -> list[dict]:
     import tempfile
 
-    from vtcs.cosim.run_case import load_run_case
+    from vtcs.cosim.runner import run_variants
     from vtcs.cosim.runner import build_simulation
 
     rows = []
-    for case in load_run_case(case_file):
+    for case in run_variants(case_file):
         d = case.run.distance_m if distance is None else distance
         build_simulation(case, Path(modal_dir))[0].run(5.0, progress=False)
         sim = build_simulation(case, Path(modal_dir))[0]
         with tempfile.TemporaryDirectory() as tmp:           # with the HDF5 file, as `vtcs run`
-            rows.append({"variant": case.name, "strips_x_cells": f"{case.contact.n_strips} x {case.contact.n_cells}",
+            rows.append({"variant": case.variant, "strips_x_cells": f"{case.contact.n_strips} x {case.contact.n_cells}",
                          "dofs": sim.cv.n, **_timed_run(sim, d, Path(tmp) / "run.h5")})
     return rows
 

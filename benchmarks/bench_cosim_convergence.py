@@ -51,7 +51,7 @@ def run(case, out_dir: Path, distance: float, dt: float, n_slabs: int):
 
 
 def main() -> None:
-    from vtcs.cosim.run_case import load_run_case
+    from vtcs.cosim.runner import run_variants
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("case", nargs="?", default="examples/diamond_mode/case.toml")
@@ -60,7 +60,7 @@ def main() -> None:
     ap.add_argument("--work", type=Path, default=Path("results/convergence"), help="folder of carbody.h5")
     ap.add_argument("-o", "--output", type=Path, default=None, help="JSON file")
     args = ap.parse_args()
-    case = next(c for c in load_run_case(args.case) if c.name == args.variant)
+    case = next(c for c in run_variants(args.case) if c.variant == args.variant)
     V = case.run.speed_kmh / 3.6
     settle = case.run.settle_m / V
     runs = {"dt=1e-4": (1e-4, 20), "dt=5e-5": (5e-5, 20), "n_slabs=30": (1e-4, 30)}

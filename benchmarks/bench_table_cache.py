@@ -23,8 +23,8 @@ import numpy as np
 
 from vtcs.contact.table_cache import TableCache
 from vtcs.contact.table_file import load_table, save_table
-from vtcs.cosim.run_case import load_run_case
-from vtcs.cosim.runner import _profiles, build_route_contact, contact_model
+from vtcs.cosim.runner import run_variants
+from vtcs.cosim.runner import build_route_contact, contact_model
 from vtcs.vehicle import load_vehicle
 
 CASE = Path(__file__).parents[1] / "examples" / "turnout_passage" / "case.toml"
@@ -46,10 +46,9 @@ def table_memory(rc) -> int:
 
 
 def main(variant: str = "standard") -> dict:
-    (case,) = [c for c in load_run_case(CASE) if c.name == variant]
-    wheel, rail = _profiles(case)
+    (case,) = [c for c in run_variants(CASE) if c.variant == variant]
     r0 = load_vehicle(case.vehicle.name).parameters.value("w1.r0")
-    model = contact_model(case, wheel, rail, r0)
+    model = contact_model(case, r0)
     out = {"variant": variant}
     with tempfile.TemporaryDirectory() as folder:
         runs = {}

@@ -30,7 +30,7 @@ from vtcs.contact._geometry_kernels import table_lookup
 from vtcs.contact._kernels import _minimum, kp_normal, modified_fastsim_patch
 from vtcs.cosim import _kernels
 from vtcs.cosim._wheel_rail_kernels import wheelset_forces
-from vtcs.cosim.run_case import load_run_case
+from vtcs.cosim.runner import run_variants
 from vtcs.cosim.runner import build_simulation
 
 
@@ -132,7 +132,7 @@ def _copy(obj):
 
 
 def build(args):
-    case = next(c for c in load_run_case(args.case) if c.name == args.variant)
+    case = next(c for c in run_variants(args.case) if c.variant == args.variant)
     sim, _ = build_simulation(case, Path(args.modal_dir))
     return sim
 

@@ -29,30 +29,15 @@ NUMBERS_OUT = (math.nan, math.inf, -math.inf)
 
 
 def _load_run(path):
-    from vtcs.cosim.run_case import load_run_case
+    from vtcs.cosim.runner import run_variants
 
-    return load_run_case(path)
+    return run_variants(path)
 
 
 def _load_case(path):
-    from vtcs.case import load_case
+    from vtcs.cases import load_case
 
-    return load_case(path)
-
-
-def _load_study(path):
-    from vtcs.study import load_study
-    from vtcs.study.evaluate import tasks_for
-    from vtcs.study.points import design_points
-
-    spec = load_study(path)
-    return tasks_for(spec, design_points(spec))
-
-
-def _load_bifurcation(path):
-    from vtcs.stability.vehicle_nonlinear.case import load_bifurcation_case
-
-    return load_bifurcation_case(path)
+    return load_case(path).variants_resolved()
 
 
 def _load_track(path):
@@ -78,8 +63,8 @@ KINDS = {
     "run case (diamond)": (REPO / "examples/diamond_mode/case.toml", _load_run),
     "run case (turnouts)": (REPO / "examples/turnout_passage/case.toml", _load_run),
     "stability case": (REPO / "examples/hunting_railhunt/case.toml", _load_case),
-    "study": (REPO / "examples/hunting_railhunt/study.toml", _load_study),
-    "bifurcation case": (REPO / "examples/bifurcation/cases/railhunt17_s1002_full.toml", _load_bifurcation),
+    "study": (REPO / "examples/hunting_railhunt/study.toml", _load_case),
+    "bifurcation case": (REPO / "examples/bifurcation/cases/railhunt17_s1002_full.toml", _load_case),
     "vehicle parameters": (REPO / "vtcs/data/vehicles/railhunt17/parameters.toml",
                            _vehicle_loader("railhunt17", "parameters.toml")),
     "vehicle topology": (REPO / "vtcs/data/vehicles/crh_trailer/topology.toml",

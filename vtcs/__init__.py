@@ -15,10 +15,10 @@ _LAZY = {
     "Parameter": ("track.parameters", "Parameter"),
     "load_vehicle": ("vtcs.vehicle.library", "load_vehicle"),
     "Vehicle": ("vtcs.vehicle.model", "Vehicle"),
-    "load_case": ("vtcs.case", "load_case"),
-    "Case": ("vtcs.case", "Case"),
+    "load_case": ("vtcs.cases", "load_case"),
+    "Case": ("vtcs.cases", "Case"),
 }
-_SUBMODULES = {"stability", "contact", "cosim", "integrators", "study", "results", "vehicle", "errors", "case",
+_SUBMODULES = {"stability", "contact", "cosim", "integrators", "study", "results", "vehicle", "errors", "cases",
                "signals", "comfort"}
 
 __all__ = ["__version__", *_LAZY, *sorted(_SUBMODULES)]

@@ -20,7 +20,7 @@ from track.parameters import did_you_mean
 
 from .errors import CaseError
 
-__all__ = ["check_file_name", "check_gauge_mm", "check_range", "from_table", "inclination_ratio", "to_table"]
+__all__ = ["check_choice", "check_file_name", "check_gauge_mm", "check_positive", "check_range", "from_table", "inclination_ratio", "to_table"]
 
 
 def _type_name(tp) -> str:
@@ -156,3 +156,15 @@ def check_gauge_mm(value: float, where: str) -> None:
     (1300..1700: metres or another unit given by mistake are caught)."""
     if not 1300 < value < 1700:
         raise CaseError(f"{where} = {value}: expected a gauge in mm (e.g. 1435)")
+
+
+def check_choice(where: str, value: str, options) -> None:
+    """Refuse ``value`` unless it is one of ``options``, with "did you mean" for a near miss."""
+    if value not in options:
+        raise CaseError(f"{where} = {value!r}: expected one of {', '.join(options)}" + did_you_mean(value, options))
+
+
+def check_positive(where: str, value: float, unit: str = "") -> None:
+    """Refuse ``value`` unless it is > 0 (``unit`` is named in the message)."""
+    if not value > 0:
+        raise CaseError(f"{where} = {value!r}{' ' + unit if unit else ''}: must be > 0")

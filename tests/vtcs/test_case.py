@@ -3,7 +3,7 @@
 import pytest
 
 import vtcs
-from vtcs.case import case_from_table
+from vtcs.cases import case_from_table
 from vtcs.errors import CaseError
 
 GOOD = """
@@ -67,3 +67,86 @@ def test_missing_file_names_it(tmp_path):
 def test_case_from_table_validates_types():
     with pytest.raises(CaseError, match="max_frequency_hz = 'high': expected a number"):
         case_from_table({"vehicle": {"name": "x"}, "root_locus": {"max_frequency_hz": "high"}}, "t")
+
+
+OLD_BIFURCATION = """
+name = "old"
+vehicle = "railhunt17"
+drop_elements = ["bump_stop"]
+[contact]
+model = "kp_fit"
+r0_mm = 430.0
+wheel = "hollow_worn_S1002"
+[[variants]]
+name = "YD12"
+yaw_damper = "blowoff"
+blowoff_force_kN = 12.0
+[brute_force]
+speed_min_kmh = 100.0
+speed_max_kmh = 500.0
+"""
+
+
+def test_keys_of_the_earlier_formats_say_where_they_moved(tmp_path):
+    with pytest.raises(CaseError) as info:
+        vtcs.load_case(write(tmp_path, OLD_BIFURCATION))
+    text = str(info.value)
+    for move in ("vehicle = 'railhunt17' -> [vehicle] name = 'railhunt17'",
+                 "drop_elements -> [bifurcation] drop_elements", "[brute_force] -> [bifurcation.brute_force]",
+                 "[contact] model -> [bifurcation] contact_model", "[contact] r0_mm -> the vehicle parameter w1.r0",
+                 "wheel = 'hollow_worn_S1002' -> wheel = 'hollow_worn'",
+                 "[[variants]][0] yaw_damper -> [[variants]] bifurcation = { yaw_damper = ... }",
+                 "[[variants]][0] blowoff_force_kN ->"):
+        assert move in text
+    with pytest.raises(CaseError, match=r"\[\[parameters\]\] -> \[\[study.parameters\]\]"):
+        vtcs.load_case(write(tmp_path, GOOD + '[study]\nname = "s"\n[[parameters]]\nname = "w1.conicity"\n'
+                                              "lower = 0.1\nupper = 0.2\ncount = 2\n"))
+
+
+RUN = """
+[vehicle]
+name = "crh_trailer"
+parameters = { "yaw_damper.c" = 2.0e5, "c.mass" = 3.0e4 }
+[contact]
+wheel = "S1002"
+mu = 0.35
+[run]
+speed_kmh = 300.0
+[[outputs]]
+name = "a"
+body = "carbody"
+point = [0.0, 0.0, 1.0]
+[[variants]]
+name = "worn"
+vehicle = { parameters = { "yaw_damper.c" = 1.0e5 } }
+contact = { wheel = "hollow_worn" }
+outputs = [{ name = "b", body = "carbody", point = [1.0, 0.0, 1.0] }]
+"""
+
+
+def test_variants_merge_tables_key_by_key_and_replace_lists(tmp_path):
+    (worn,) = vtcs.load_case(write(tmp_path, RUN)).variants_resolved()
+    assert worn.variant == "worn"
+    assert worn.vehicle.parameters == {"yaw_damper.c": 1.0e5, "c.mass": 3.0e4}   # tables merge
+    assert (worn.contact.wheel, worn.contact.mu) == ("hollow_worn", 0.35)
+    assert [o.name for o in worn.outputs] == ["b"]                                 # arrays are replaced
+    with pytest.raises(CaseError, match=r"variants\[0\] \('worn'\): unknown key 'contactt'.*did you mean 'contact'"):
+        vtcs.load_case(write(tmp_path, RUN.replace("contact = {", "contactt = {")))
+    with pytest.raises(CaseError, match=r"variant 'worn'.*contact.mu = 3.0"):
+        vtcs.load_case(write(tmp_path, RUN.replace('wheel = "hollow_worn" }', 'wheel = "hollow_worn", mu = 3.0 }'))
+                       ).variants_resolved()
+
+
+def test_vtcs_check_prints_the_resolved_case_which_loads_again_equal(tmp_path, capsys):
+    from vtcs.cli import main
+
+    assert main(["check", str(write(tmp_path, RUN))]) == 0
+    out = capsys.readouterr().out
+    assert "valid; analyses run; 1 variant" in out
+    resolved = out.split("resolved ----\n", 1)[1]
+    again = vtcs.load_case(write(tmp_path, resolved))
+    (worn,) = vtcs.load_case(write(tmp_path, RUN)).variants_resolved()
+    assert again.to_table() == worn.to_table()
+    assert "n_strips = 30" in resolved and "dt = 0.0001" in resolved                # every default filled in
+    assert main(["check", str(write(tmp_path, RUN.replace("mu = 0.35", "mu = -1")))]) == 2
+    assert "contact.mu = -1.0: expected (0, 1]" in capsys.readouterr().err

@@ -9,8 +9,8 @@ from pathlib import Path
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bifurcation", help="nonlinear hunting: brute force and path-following from a case file")
-    p.add_argument("case", type=Path, help="bifurcation case file (TOML): vehicle, [contact], [[variants]], "
-                                           "[brute_force], [path_following]")
+    p.add_argument("case", type=Path, help="case file (TOML) with [bifurcation] (and [bifurcation.brute_force], "
+                                           "[bifurcation.path_following]); [[variants]] optional")
     p.add_argument("-o", "--output", type=Path, default=None, help="output folder (default: results/<case name>); "
                                                                    "finished brute-force runs there are reused")
     p.add_argument("--executor", default="process", help="where brute-force runs go: process (default), serial, dask")
@@ -21,10 +21,12 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..stability.vehicle_nonlinear.case import load_bifurcation_case
+    from ..cases import load_case
     from ..stability.vehicle_nonlinear.run_case import run_bifurcation_case
 
-    case = load_bifurcation_case(args.case)
+    case = load_case(args.case)
+    if case.bifurcation is None:
+        raise ValueError(f"{args.case}: no [bifurcation] section for vtcs bifurcation")
     out = args.output or Path("results") / args.case.stem
     for res in run_bifurcation_case(case, out, args.executor, args.workers, args.scheduler, not args.quiet):
         s = res.summary

@@ -15,10 +15,15 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..case import load_case
+    from ..cases import load_case
     from ..stability.analysis import run_stability
 
     case = load_case(args.case)
+    if case.root_locus is None and case.critical_speed is None:
+        raise ValueError(f"{args.case}: no [root_locus] or [critical_speed] section for vtcs stability")
+    if case.variants:
+        raise ValueError(f"{args.case}: vtcs stability runs one case; for [[variants]] use a [study] "
+                         f"(vtcs study) or one file per variant")
     out = args.output or Path("results") / args.case.stem
     res = run_stability(case, out)
     if res.critical_speed is not None:

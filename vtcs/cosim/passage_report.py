@@ -28,7 +28,7 @@ def _lead_offset(run) -> float:
     """Longitudinal position [m] of the leading wheelset ahead of the vehicle centre."""
     from ..vehicle import load_vehicle
 
-    v = load_vehicle(run.case.vehicle.name)
+    v = load_vehicle(run.case.vehicle_source())
     return float(next(b.position[0] for b in v.bodies if b.name == LEAD))
 
 
@@ -67,7 +67,7 @@ def _forces_figure(runs, path: Path) -> None:
         res = r.result
         d = res.time * r.case.run.speed_kmh / 3.6 + x_lead
         for k, (side, q) in enumerate((("left", "Q"), ("right", "Q"), ("left", "Y"), ("right", "Y"))):
-            axes[k, 0].plot(d, res[f"{LEAD}/{side}/{q}"] * 1e-3, lw=0.6, label=r.case.name)
+            axes[k, 0].plot(d, res[f"{LEAD}/{side}/{q}"] * 1e-3, lw=0.6, label=r.case.variant)
             axes[k, 0].set_ylabel(f"{side} {q} [kN]")
     for ax in axes[:, 0]:
         for start, end, label in turnout_marks(runs[0].case):
@@ -105,7 +105,7 @@ def _zoom_figure(runs, path: Path) -> None:
             lo, hi = panels[panel]
             keep = (local >= lo - 2.0) & (local <= hi + 2.0)
             for row, (side, q) in enumerate((("left", "Q"), ("right", "Q"), ("left", "Y"), ("right", "Y"))):
-                axes[row, col].plot(local[keep], res[f"{LEAD}/{side}/{q}"][keep] * 1e-3, lw=0.7, label=r.case.name)
+                axes[row, col].plot(local[keep], res[f"{LEAD}/{side}/{q}"][keep] * 1e-3, lw=0.7, label=r.case.variant)
                 axes[row, col].set_ylabel(f"{side} {q} [kN]")
     for col, panel in enumerate(("switch", "crossing")):
         lo, hi = panels[panel]
@@ -129,30 +129,30 @@ def passage_report(runs, out_dir: Path) -> dict:
     out_dir = Path(out_dir)
     summary = {"variants": [passage_summary(r) for r in runs], "figures": [],
                "turnouts_m": [list(m) for m in turnout_marks(runs[0].case)]}
-    times = {r.case.name: r.result.time for r in runs}
+    times = {r.case.variant: r.result.time for r in runs}
     for ax, key in (("z", "vertical"), ("y", "lateral")):
         name = f"{FLOOR}/acc_{ax}"
         if name not in runs[0].result.channels:
             continue
-        hist = {r.case.name: r.result[name] for r in runs}
+        hist = {r.case.variant: r.result[name] for r in runs}
         file = f"floor_{key}_time.png"
         time_history_figure(times, hist, out_dir / file, title=f"middle-floor {key} acceleration")
         spectra = {}
         for r in runs:
             res, keep, fs = _steady(r)
-            spectra[r.case.name] = welch_psd(res[name][keep], fs, segment_s=min(4.0, 0.5 * keep.sum() / fs),
-                                             name=r.case.name)
+            spectra[r.case.variant] = welch_psd(res[name][keep], fs, segment_s=min(4.0, 0.5 * keep.sum() / fs),
+                                             name=r.case.variant)
         psd_comparison_figure(spectra, out_dir / f"floor_{key}_psd.png", band=(1.0, 20.0),
                               title=f"middle-floor {key} acceleration PSD")
         summary["figures"] += [file, f"floor_{key}_psd.png"]
     summary["figures"] += floor_cwt_figures(runs, out_dir)
-    time_history_figure(times, {r.case.name: r.result[BOGIE] for r in runs},
+    time_history_figure(times, {r.case.variant: r.result[BOGIE] for r in runs},
                         out_dir / "bogie_lateral_time.png", overlay=False, title="bogie frame lateral acceleration")
     spectra = {}
     for r in runs:
         res, keep, fs = _steady(r)
-        spectra[r.case.name] = welch_psd(res[BOGIE][keep], fs, segment_s=min(4.0, 0.5 * keep.sum() / fs),
-                                         name=r.case.name)
+        spectra[r.case.variant] = welch_psd(res[BOGIE][keep], fs, segment_s=min(4.0, 0.5 * keep.sum() / fs),
+                                         name=r.case.variant)
     psd_comparison_figure(spectra, out_dir / "bogie_lateral_psd.png", band=(1.0, 20.0),
                           title="bogie frame lateral acceleration PSD")
     _forces_figure(runs, out_dir / "wheel_rail_forces.png")

@@ -35,7 +35,7 @@ def variant_summary(run) -> dict:
     from ..signals import bandpass, rms, welch_psd
 
     res, keep, fs = _steady(run)
-    out = {"variant": run.case.name, "equivalent_conicity_3mm": run.conicity_3mm,
+    out = {"variant": run.case.variant, "equivalent_conicity_3mm": run.conicity_3mm,
            "speed_kmh": run.case.run.speed_kmh, "distance_m": float(res.attrs.get("distance", np.nan)),
            "real_time_factor": float(res.attrs.get("real_time_factor", np.nan))}
     seg = min(10.0, 0.5 * keep.sum() / fs)
@@ -120,7 +120,7 @@ def diamond_report(runs, out_dir: Path) -> dict:
     for r in runs:
         res, keep, fs = _steady(r)
         seg = min(10.0, 0.5 * keep.sum() / fs)
-        name = r.case.name
+        name = r.case.variant
         spectra_bogie[name] = welch_psd(res[BOGIE][keep], fs, segment_s=seg, name=f"{name} bogie")
         hist[f"{name}: {BOGIE}"] = res[BOGIE]
         if f"{FLOOR}/acc_z" in res.channels:
@@ -133,7 +133,7 @@ def diamond_report(runs, out_dir: Path) -> dict:
         if spectra:
             fn(spectra, out_dir / file, band=(1.0, 20.0), title=title)
             summary["figures"].append(file)
-    times = {f"{r.case.name}: {BOGIE}": r.result.time for r in runs}
+    times = {f"{r.case.variant}: {BOGIE}": r.result.time for r in runs}
     time_history_figure(times, hist, out_dir / "bogie_lateral_time.png", overlay=False,
                         title="bogie frame lateral acceleration")
     summary["figures"].append("bogie_lateral_time.png")
@@ -156,8 +156,8 @@ def floor_cwt_figures(runs, out_dir: Path) -> list[str]:
             continue
         step = max(1, int(fs // 200))
         tf = cwt_morlet(res[f"{FLOOR}/acc_z"][keep][::step], fs / step, (1.0, 20.0))
-        file = f"floor_vertical_cwt_{r.case.name}.png"
-        cwt_map_figure(tf, Path(out_dir) / file, title=f"{r.case.name}: middle-floor vertical acceleration, Morlet CWT")
+        file = f"floor_vertical_cwt_{r.case.variant}.png"
+        cwt_map_figure(tf, Path(out_dir) / file, title=f"{r.case.variant}: middle-floor vertical acceleration, Morlet CWT")
         files.append(file)
     return files
 
@@ -177,10 +177,10 @@ def _render_peak(run, out_dir: Path) -> list[str]:
     q = np.column_stack([res[k] for k in names])
     q[~keep] = 0.0
     i = int(np.argmax(np.linalg.norm(q, axis=1)))
-    png, gif = f"carbody_deformation_{run.case.name}.png", f"carbody_deformation_{run.case.name}.gif"
-    render_deformation(body, q[i], out_dir / png, f"{run.case.name}: carbody at t = {res.time[i]:.2f} s")
+    png, gif = f"carbody_deformation_{run.case.variant}.png", f"carbody_deformation_{run.case.variant}.gif"
+    render_deformation(body, q[i], out_dir / png, f"{run.case.variant}: carbody at t = {res.time[i]:.2f} s")
     half, step = int(0.25 * fs), max(1, int(0.005 * fs))
     window = np.arange(max(0, i - half), min(len(q), i + half), step)
     render_deformation_gif(body, q[window], res.time[window], out_dir / gif,
-                           f"{run.case.name}: carbody {res.time[window[0]]:.2f}-{res.time[window[-1]]:.2f} s")
+                           f"{run.case.variant}: carbody {res.time[window[0]]:.2f}-{res.time[window[-1]]:.2f} s")
     return [png, gif]

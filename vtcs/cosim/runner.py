@@ -10,12 +10,12 @@ from pathlib import Path
 
 import numpy as np
 
+from ..cases import Case, load_case
 from ..errors import CaseError
 from .result_file import parts_folder, read_parts
-from .run_case import RunCase, load_run_case
 
 __all__ = ["VariantRun", "build_route_contact", "build_simulation", "contact_model", "finished_run", "run_case_file",
-           "run_fingerprint", "table_cache_folder"]
+           "run_fingerprint", "run_variants", "table_cache_folder"]
 
 KMH = 1 / 3.6
 #: route position [m] of the vehicle centre at the start of a run
@@ -30,57 +30,24 @@ class VariantRun:
     """A finished variant: its case, result, the equivalent conicity of its profiles and how its file
     came to be: ``"written"``, ``"resumed"`` (continued from a checkpoint) or ``"reused"``."""
 
-    case: RunCase
+    case: Case
     result: object
     conicity_3mm: float
     path: Path
     origin: str = "written"
 
 
-def _profile_files(case: RunCase) -> dict[str, Path]:
-    """The profile files a case's ``[contact]`` reads, by role; a named profile (S1002, hollow_worn,
-    60E1) is generated, not read."""
-    from track.profiles import rail_name
-
-    from ..contact.wheel_profiles import WHEEL_PROFILES
-
-    c, files = case.contact, {}
-    if c.wheel.lower() != "hollow_worn" and c.wheel.upper() not in WHEEL_PROFILES:
-        files["wheel profile"] = Path(c.wheel)
-    if rail_name(c.rail) is None:
-        files["rail profile"] = Path(c.rail)
-    return files
-
-
-def _profiles(case: RunCase):
-    from track.profiles import rail_profile, read_profile
-
-    from ..contact import hollow_worn_wheel, wheel_profile
-
-    c, files = case.contact, _profile_files(case)
-    if c.wheel.lower() == "hollow_worn":
-        wheel = hollow_worn_wheel(wheel_profile("S1002"), depth=c.wear_depth_mm * 1e-3,
-                                  half_width=c.wear_half_width_mm * 1e-3)
-    else:
-        wheel = wheel_profile(c.wheel)      # a name, or the file of _profile_files (with its errors)
-    if "rail profile" in files:
-        rail = read_profile(files["rail profile"], kind="rail", units="mm")
-    else:
-        rail = rail_profile(c.rail)
-    return wheel, rail
-
-
-def _vehicle(case: RunCase, out_dir: Path):
+def _vehicle(case: Case, out_dir: Path):
     from ..vehicle import load_vehicle
     from .carbody import build_carbody, mesh_origin_for
 
-    v = load_vehicle(case.vehicle.name)
+    v = load_vehicle(case.vehicle_source())
     if case.vehicle.parameters:
         v = v.with_parameters(**case.vehicle.parameters)
     flex = case.vehicle.flexible
     if flex is None:
         return v
-    path = _modal_body_path(case, out_dir)
+    path = Path(flex.modal_body) if Path(flex.modal_body).is_absolute() else out_dir / flex.modal_body
     if not path.exists():
         if not flex.build:
             raise FileNotFoundError(f"[vehicle.flexible] modal_body = {flex.modal_body!r}: {path} not found "
@@ -100,21 +67,22 @@ def _vehicle(case: RunCase, out_dir: Path):
     return v.with_flexible_body(flex.body, str(path), flex.modes, list(origin), flex.node_tolerance)
 
 
-def contact_model(case: RunCase, wheel, rail, r0: float):
-    """The plain-line :class:`~vtcs.cosim.wheel_rail.WheelsetContactModel` of a case's ``[contact]`` for
-    the wheel and rail profiles of :func:`_profiles` and the nominal wheel radius ``r0`` [m]."""
-    from .wheel_rail import WheelsetContactModel
-
-    c = case.contact
-    half = c.table_half_width_mm * 1e-3
-    return WheelsetContactModel.build(wheel, wheel, rail, rail, gauge=c.gauge_mm * 1e-3,
-                                      inclination=c.inclination_value, flange_back=c.flange_back_mm * 1e-3,
-                                      r0=r0, E=c.E, nu=c.nu, mu=c.mu, n_strips=c.n_strips, n_cells=c.n_cells,
-                                      table_grid=np.linspace(-half, half, int(round(2 * half / 1e-4)) + 1),
-                                      max_contacts=ROUTE_SLOTS if case.route and case.route.turnouts else 3)
+def contact_model(case: Case, r0: float):
+    """The plain-line :class:`~vtcs.cosim.wheel_rail.WheelsetContactModel` of a case's ``[contact]``
+    and the nominal wheel radius ``r0`` [m] (four contact slots per wheel on a route with turnouts)."""
+    return case.contact.wheelset_model(r0, max_contacts=ROUTE_SLOTS if case.route and case.route.turnouts else 3)
 
 
-def build_simulation(case: RunCase, out_dir: Path, table_cache: Path | None = None):
+def run_variants(path: str | Path) -> list[Case]:
+    """The variants of the case file at ``path``, each resolved; the case must have a ``[run]``."""
+    case = load_case(path)
+    if case.run is None:
+        raise CaseError(f"{path}: no [run] section; vtcs run co-simulates a case's [run] (the analyses here: "
+                        f"{', '.join(case.analyses) or 'a [study] only: vtcs study'})")
+    return case.variants_resolved()
+
+
+def build_simulation(case: Case, out_dir: Path, table_cache: Path | None = None):
     """The :class:`~vtcs.cosim.simulation.CoSimulation` of one variant and its profiles' conicity;
     the route's section tables are read from / stored in the folder ``table_cache`` if given."""
     import track
@@ -124,10 +92,10 @@ def build_simulation(case: RunCase, out_dir: Path, table_cache: Path | None = No
     from .simulation import CoSimulation, OutputPoint
 
     vehicle = _vehicle(case, out_dir)
-    wheel, rail = _profiles(case)
+    wheel, rail = case.contact.profiles()
     c = case.contact
     r0 = vehicle.parameters.value("w1.r0")
-    contact = contact_model(case, wheel, rail, r0)
+    contact = contact_model(case, r0)
     conicity = float(equivalent_conicity(wheel, rail, 0.003, gauge=c.gauge_mm * 1e-3, inclination=c.inclination_value,
                                          flange_back_distance=c.flange_back_mm * 1e-3, nominal_radius=r0))
     tm = track.SlabTrack.from_toml(case.track.name, elements_per_bay=case.track.elements_per_bay,
@@ -148,7 +116,7 @@ def build_simulation(case: RunCase, out_dir: Path, table_cache: Path | None = No
     return sim, conicity
 
 
-def build_route_contact(case: RunCase, contact, table_cache: Path | None = None):
+def build_route_contact(case: Case, contact, table_cache: Path | None = None):
     """Contact tables along the case's route (None without turnouts) for the plain-line model ``contact``,
     with the section tables cached in the folder ``table_cache`` if given."""
     spec = case.route
@@ -164,7 +132,7 @@ def build_route_contact(case: RunCase, contact, table_cache: Path | None = None)
                               cache=None if table_cache is None else TableCache(table_cache))
 
 
-def _route(case: RunCase, contact, track_model, table_cache: Path | None):
+def _route(case: Case, contact, track_model, table_cache: Path | None):
     """Contact tables along the case's route and its supports (None, None without turnouts)."""
     rc = build_route_contact(case, contact, table_cache)
     if rc is None:
@@ -174,7 +142,7 @@ def _route(case: RunCase, contact, track_model, table_cache: Path | None):
     return rc, route_supports(rc.route, track_model)
 
 
-def table_cache_folder(case: RunCase, case_path: Path, override: Path | None = None) -> Path | None:
+def table_cache_folder(case: Case, case_path: Path, override: Path | None = None) -> Path | None:
     """The table-cache folder of a run: ``override`` (``vtcs run --table-cache``), else the case's
     ``[route] table_cache`` relative to the case file's folder, else None (no cache)."""
     if override is not None:
@@ -185,32 +153,15 @@ def table_cache_folder(case: RunCase, case_path: Path, override: Path | None = N
     return folder if folder.is_absolute() else Path(case_path).parent / folder
 
 
-def _modal_body_path(case: RunCase, out_dir: Path) -> Path | None:
-    """The modal-body file of a flexible carbody (relative paths are relative to ``out_dir``)."""
-    flex = case.vehicle.flexible
-    if flex is None:
-        return None
-    path = Path(flex.modal_body)
-    return path if path.is_absolute() else out_dir / path
-
-
-def run_fingerprint(case: RunCase, out_dir: Path):
+def run_fingerprint(case: Case, out_dir: Path):
     """The :class:`~vtcs.results.fingerprint.Fingerprint` of one variant: its resolved case, the code,
-    and the content of every file it reads (vehicle set, modal body, profile files, track parameter
-    file, irregularity file)."""
-    from ..results.fingerprint import fingerprint
-    from ..vehicle import vehicle_files
+    and the content of every file it reads (:func:`vtcs.cases.inputs.case_files`)."""
+    from ..cases.inputs import case_fingerprint
 
-    files: dict[str, Path | None] = {**vehicle_files(case.vehicle.name), **_profile_files(case),
-                                     "modal body": _modal_body_path(case, out_dir)}
-    if case.track.name.endswith(".toml"):
-        files["track parameters"] = Path(case.track.name)
-    if case.irregularity.file:
-        files["irregularity file"] = Path(case.irregularity.file)
-    return fingerprint(case.to_toml(), files)
+    return case_fingerprint(case, out_dir)
 
 
-def finished_run(target: Path, case: RunCase, out_dir: Path | None = None):
+def finished_run(target: Path, case: Case, out_dir: Path | None = None):
     """The result in ``target`` and why it is or is not reused: ``(result, [])`` if it is a complete
     run of this very computation, else ``(None, reasons)``.
 
@@ -249,7 +200,7 @@ def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
     from ..results import atomic_output
 
     out_dir = Path(out_dir)
-    cases = load_run_case(path)
+    cases = run_variants(path)
     runs = []
     for case in cases:
         if distance_m is not None:
@@ -258,33 +209,33 @@ def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
             if not distance_m > case.run.settle_m:
                 raise CaseError(f"--distance {distance_m} m must exceed run.settle_m = {case.run.settle_m} m")
             case = replace(case, run=replace(case.run, distance_m=float(distance_m)))
-        target = out_dir / f"{case.name}.h5"
+        target = out_dir / f"{case.variant}.h5"
         done, why = (None, ["--rerun"]) if rerun else finished_run(target, case, out_dir)
         if done is None and progress and target.exists():
-            print(f"{case.name}: {target} not reused: {'; '.join(why)}", file=sys.stderr)
+            print(f"{case.variant}: {target} not reused: {'; '.join(why)}", file=sys.stderr)
         if done is not None:
             if progress:
-                print(f"{case.name}: {target} is a complete run of this case; reused (--rerun runs it again)",
+                print(f"{case.variant}: {target} is a complete run of this case; reused (--rerun runs it again)",
                       file=sys.stderr)
             runs.append(VariantRun(case, done, float(done.attrs["equivalent_conicity_3mm"]), target, "reused"))
             continue
         t_build = time.perf_counter()
         if progress:
-            print(f"{case.name}: building vehicle, contact tables, track and static equilibrium (the first run in an "
+            print(f"{case.variant}: building vehicle, contact tables, track and static equilibrium (the first run in an "
                   f"environment also compiles the numba kernels, about 1-2 min; later runs load them from the cache)",
                   file=sys.stderr, flush=True)
         sim, conicity = build_simulation(case, out_dir, table_cache_folder(case, path, table_cache))
         if progress:
-            print(f"{case.name}: built in {time.perf_counter() - t_build:.1f} s", file=sys.stderr, flush=True)
+            print(f"{case.variant}: built in {time.perf_counter() - t_build:.1f} s", file=sys.stderr, flush=True)
         # after the build: a modal body built by it is an input of the run like a given one
         inputs = run_fingerprint(case, out_dir)
-        attrs = {"variant": case.name, "equivalent_conicity_3mm": conicity, "input_fingerprint": inputs.to_json()}
+        attrs = {"variant": case.variant, "equivalent_conicity_3mm": conicity, "input_fingerprint": inputs.to_json()}
         resume, why_not = (None, "--rerun") if rerun else read_parts(target, inputs.digest, sim.channel_units())
         if progress and resume is not None:
-            print(f"{case.name}: resuming from t = {resume.t_end:.3f} s ({resume.parts} parts of an unfinished run "
+            print(f"{case.variant}: resuming from t = {resume.t_end:.3f} s ({resume.parts} parts of an unfinished run "
                   f"in {parts_folder(target)})", file=sys.stderr)
         elif progress and parts_folder(target).exists():
-            print(f"{case.name}: not resumed ({why_not}); running from the start", file=sys.stderr)
+            print(f"{case.variant}: not resumed ({why_not}); running from the start", file=sys.stderr)
         if sim.route_contact is not None:
             rc = sim.route_contact
             attrs.update(route_stations=int(rc.stations.size), route_tables=len(rc.tables),
@@ -292,7 +243,7 @@ def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
                          route_skipped_stations=len(rc.skipped), route_table_cache_hits=rc.cache_hits,
                          route_table_cache_misses=rc.cache_misses)
             if progress:
-                print(f"{case.name}: route contact {rc.stations.size} stations, {len(rc.tables)} tables "
+                print(f"{case.variant}: route contact {rc.stations.size} stations, {len(rc.tables)} tables "
                       f"({rc.nbytes / 1e6:.0f} MB; table cache {rc.cache_hits} hits, {rc.cache_misses} misses) "
                       f"in {rc.build_seconds:.1f} s", file=sys.stderr)
         res = sim.run(case.run.distance_m, path=target, output_dt=1.0 / case.run.output_rate_hz,

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import contextlib
 import datetime as _dt
+import functools
 import subprocess
 from collections.abc import Iterator
 from pathlib import Path
@@ -20,13 +21,16 @@ import numpy as np
 
 from .._version import __version__
 
-__all__ = ["FORMAT_VERSION", "atomic_output", "provenance", "read_attrs", "write_dataset",
+__all__ = ["FORMAT_VERSION", "atomic_output", "git_describe", "provenance", "read_attrs", "write_dataset",
            "write_metadata", "write_root_locus", "write_critical_speed"]
 
 FORMAT_VERSION = 1
 
 
-def _git_describe() -> str:
+@functools.cache
+def git_describe() -> str:
+    """``git describe --always --dirty --tags`` of the vtcs checkout ("" outside a git checkout);
+    asked once per process."""
     here = Path(__file__).resolve().parents[2]
     if not (here / ".git").exists():
         return ""
@@ -42,7 +46,7 @@ def provenance(kind: str, case_toml: str = "") -> dict[str, object]:
     """Root attributes of a result file of ``kind``."""
     return {"format": "vtcs-result", "format_version": FORMAT_VERSION, "kind": kind,
             "vtcs_version": __version__, "created": _dt.datetime.now(_dt.UTC).isoformat(timespec="seconds"),
-            "git_describe": _git_describe(), "case_toml": case_toml}
+            "git_describe": git_describe(), "case_toml": case_toml}
 
 
 def write_metadata(h5, kind: str, case_toml: str = "") -> None:

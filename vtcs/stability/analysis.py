@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..case import KMH, Case
+from ..cases.analyses import KMH
 from .critical_speed import CriticalSpeed, critical_speed
 from .root_locus import RootLocus, root_locus
 
@@ -21,8 +21,9 @@ class StabilityResult:
     files: tuple[Path, ...]
 
 
-def run_stability(case: Case, out_dir: str | Path) -> StabilityResult:
-    """Root locus and/or SBP of the case's vehicle; ``stability.h5`` and plots in ``out_dir``."""
+def run_stability(case, out_dir: str | Path) -> StabilityResult:
+    """Root locus and/or SBP of the vehicle of ``case`` (a resolved :class:`~vtcs.cases.Case`);
+    ``stability.h5`` and plots in ``out_dir``."""
     import h5py
 
     from ..results.hdf5 import atomic_output, write_critical_speed, write_metadata, write_root_locus
@@ -31,11 +32,10 @@ def run_stability(case: Case, out_dir: str | Path) -> StabilityResult:
     vehicle = case.build_vehicle()
     locus = sbp = None
     if case.root_locus is not None:
-        locus = root_locus(vehicle, case.root_locus.speeds_kmh.speeds())
+        locus = root_locus(vehicle, case.root_locus.speeds())
     if case.critical_speed is not None:
         spec = case.critical_speed
-        sbp = critical_speed(vehicle, (spec.range_kmh[0] * KMH, spec.range_kmh[1] * KMH), spec.method,
-                             tol=spec.tol_kmh * KMH)
+        sbp = critical_speed(vehicle, spec.range_ms, spec.method, tol=spec.tol_kmh * KMH)
     files = [out_dir / "stability.h5"]
     with atomic_output(files[0]) as tmp, h5py.File(tmp, "w") as h5:
         write_metadata(h5, "stability", case.to_toml())

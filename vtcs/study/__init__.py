@@ -1,7 +1,11 @@
-"""Parametric studies (Railhunt, paper 000): vary parameters, compute SBP or damping."""
+"""Studies (paper 000's Railhunt and more): sweep any registered analysis of a case over case keys
+and vehicle parameters, keep its outputs or metrics per point, resumable, on a process pool or a
+Dask cluster. The study is the ``[study]`` section of a case file (:mod:`vtcs.cases`)."""
 
+from .analyses import ANALYSES, register_analysis
 from .executors import EXECUTORS, register_executor
-from .runner import StudyResult, run_study
-from .spec import StudySpec, load_study
+from .metrics import METRICS, register_metric
+from .runner import StudyResult, run, run_study
 
-__all__ = ["EXECUTORS", "StudyResult", "StudySpec", "load_study", "register_executor", "run_study"]
+__all__ = ["ANALYSES", "EXECUTORS", "METRICS", "StudyResult", "register_analysis", "register_executor",
+           "register_metric", "run", "run_study"]

@@ -1,105 +1,72 @@
-"""Evaluating one study point (runs in worker processes)."""
+"""Evaluating one study point (runs in worker processes, local or on a Dask cluster)."""
 
 from __future__ import annotations
 
-import functools
+import time
 from dataclasses import dataclass
 
 import numpy as np
 
-from ..case import KMH
-
-__all__ = ["PointTask", "evaluate_point"]
+__all__ = ["PointTask", "evaluate_point", "tasks_for"]
 
 
 @dataclass(frozen=True)
 class PointTask:
-    """Everything a worker needs, picklable: vehicle source, overrides, analysis settings."""
+    """Everything a worker needs, picklable: the resolved variant, the point's values, the analysis
+    and its metrics, a work folder (modal bodies built by a run) and where to keep the history."""
 
     key: str
-    vehicle: str
-    base: tuple[tuple[str, float], ...]
+    case: object
     values: tuple[tuple[str, float], ...]
     analysis: str
-    range_ms: tuple[float, float] = (0.0, 0.0)
-    method: str = "bisection"
-    tol_ms: float = 1e-3
-    speeds_ms: tuple[float, ...] = ()
-
-
-def _vehicle(source: str, base: tuple[tuple[str, float], ...]):
-    """The study's base vehicle, loaded once per process and content of its files (an edited file is
-    read again, not served from the cache)."""
-    from ..results.fingerprint import file_digest
-    from ..vehicle import vehicle_files
-
-    return _loaded_vehicle(source, base, tuple(file_digest(f) for f in vehicle_files(source).values()))
-
-
-@functools.lru_cache(maxsize=8)
-def _loaded_vehicle(source: str, base: tuple[tuple[str, float], ...], _digests: tuple[str, ...]):
-    from ..vehicle import load_vehicle
-
-    v = load_vehicle(source)
-    return v.with_parameters(**dict(base)) if base else v
+    metrics: tuple = ()
+    workdir: str = "."
+    history: str = ""
 
 
 def evaluate_point(task: PointTask) -> dict:
     """Result record of one point; failures are recorded, not raised.
 
     ``status`` is ``"ok"``, ``"no_sbp"`` (the analysis ran, but the range holds no
-    stable-to-unstable change) or ``"failed"`` (the point could not be evaluated).
-
-    ``critical_speed``: ``speed`` [m/s], ``frequency`` [Hz], ``mode``; ``root_locus``:
-    least damping ratio and its frequency at each speed.
+    stable-to-unstable change) or ``"failed"`` (the point could not be evaluated: the message says
+    why; a run that diverged or derailed is ``"diverged"`` / ``"derailed"``). Every record has
+    ``error``, ``wall_s`` (seconds this point took), ``version`` and ``revision`` (vtcs version and
+    git revision of the code that computed it) and the analysis' outputs.
     """
-    from ..errors import StabilityError
-    from ..stability import critical_speed, growth_rate
+    from pathlib import Path
 
+    from .._version import __version__
+    from ..errors import DerailmentError, DivergenceError, StabilityError
+    from ..results.hdf5 import git_describe
+    from .analyses import ANALYSES, point_case
+
+    t0 = time.perf_counter()
+    stamp = {"version": __version__, "revision": git_describe()}
     try:
-        vehicle = _vehicle(task.vehicle, task.base).with_parameters(**dict(task.values))
-        if task.analysis == "critical_speed":
-            r = critical_speed(vehicle, task.range_ms, task.method, tol=task.tol_ms)
-            return {"status": "ok", "speed": r.speed, "frequency": r.frequency_hz, "mode": r.mode, "error": ""}
-        zeta, freq = [], []
-        for v in task.speeds_ms:
-            re, lam, _ = growth_rate(vehicle, v)
-            zeta.append(-re / abs(lam))
-            freq.append(abs(lam.imag) / (2 * np.pi))
-        return {"status": "ok", "min_damping_ratio": zeta, "frequency": freq, "error": ""}
+        case = point_case(task.case, task.values)
+        analysis = ANALYSES[task.analysis]
+        kwargs = {"history": Path(task.history)} if task.history else {}
+        out = analysis.evaluate(case, task.workdir, task.metrics, **kwargs)
+        rec = {"status": "ok", "error": "", **out}
     except StabilityError as exc:
         # a physical outcome: no SBP inside the range (or unstable at its lower end)
-        return {"status": "no_sbp", "error": str(exc)}
-    except (ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
-        return {"status": "failed", "error": str(exc)}
+        rec = {"status": "no_sbp", "error": str(exc)}
+    except DivergenceError as exc:
+        rec = {"status": "diverged", "error": str(exc)}
+    except DerailmentError as exc:
+        rec = {"status": "derailed", "error": str(exc)}
+    except (ValueError, KeyError, ArithmeticError, np.linalg.LinAlgError) as exc:
+        rec = {"status": "failed", "error": str(exc)}
+    return {**rec, "wall_s": time.perf_counter() - t0, **stamp}
 
 
-def tasks_for(spec, points) -> list[PointTask]:
-    """Worker tasks for the study points."""
-    base = tuple(sorted(spec.vehicle.parameters.items()))
-    common = {"vehicle": spec.vehicle_source(), "base": base, "analysis": spec.study.analysis}
-    if spec.study.analysis == "critical_speed":
-        cs = spec.critical_speed
-        common.update(range_ms=(cs.range_kmh[0] * KMH, cs.range_kmh[1] * KMH), method=cs.method,
-                      tol_ms=cs.tol_kmh * KMH)
-    else:
-        common.update(speeds_ms=tuple(v * KMH for v in spec.root_locus.speeds_kmh))
-    _check_bounds(common["vehicle"], base, points)
-    return [PointTask(key=p.key, values=p.values, **common) for p in points]
-
-
-def _check_bounds(source: str, base, points) -> None:
-    """Refuse the study before any point runs if a point lies outside its parameters' bounds (they
-    failed one by one after the start before)."""
-    from ..errors import CaseError
-
-    params = _vehicle(source, base).parameters
-    bad = []
-    for p in points:
-        try:
-            params.with_values(**dict(p.values))
-        except ValueError as exc:
-            bad.append(str(exc))
-    if bad:
-        raise CaseError(f"study: {len(bad)} of {len(points)} points lie outside the bounds of their parameters, "
-                        f"e.g. {bad[0]}; narrow [[parameters]] lower/upper")
+def tasks_for(case, points, out_dir) -> list[PointTask]:
+    """Worker tasks for the study points of every variant of ``case``."""
+    variants = {v.variant: v for v in case.variants_resolved()}
+    study = case.study
+    tasks = []
+    for i, p in enumerate(points):
+        history = str(out_dir / "histories" / f"point-{i:05d}.h5") if study.keep_histories else ""
+        tasks.append(PointTask(p.key, variants[p.variant], p.values, study.analysis, tuple(study.metrics),
+                               str(out_dir), history))
+    return tasks

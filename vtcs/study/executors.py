@@ -90,3 +90,15 @@ def _dask(function: Callable, items: list, workers, scheduler) -> Iterator:
     finally:
         if own:
             client.close()
+
+
+def local_cluster(n_workers: int):
+    """A Dask ``LocalCluster`` of ``n_workers`` single-threaded worker processes (``--dask-local N``);
+    the caller closes it."""
+    try:
+        from distributed import LocalCluster
+    except ImportError:
+        raise ImportError("--dask-local needs dask.distributed: pip install 'vtcs[dist]'") from None
+    if n_workers < 1:
+        raise ValueError(f"--dask-local {n_workers}: need at least 1 worker")
+    return LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True, dashboard_address=None)

@@ -3,10 +3,13 @@ journal: each point appended and flushed to disk the moment it finishes (:class:
 killed study computes no finished point again.
 
 Layout (docs/results-format.md): root provenance attributes (``kind = "study"``,
-``case_toml`` = the study file) plus ``input_fingerprint`` (:func:`study_fingerprint`); group ``points`` with one
-row per finished point: ``key``, ``series``, ``status``, ``error`` (strings) and the
-analysis outputs (``speed`` [m/s], ``frequency`` [Hz], ``mode`` for SBP studies;
-``min_damping_ratio`` [-] and ``frequency`` [Hz] per speed for root-locus studies).
+``case_toml`` = the study's case) plus ``input_fingerprint`` (:func:`study_fingerprint`) and
+``analysis``; group ``points`` with one row per finished point: ``key``, ``variant``, ``series``,
+``input:<key>`` (the value each swept key takes), ``status``, ``error``, ``wall_s``, ``version``,
+``revision`` and the analysis' outputs or the study's metrics, each with its ``units``
+(``speed`` [m/s], ``frequency`` [Hz], ``mode`` for SBP studies; ``min_damping_ratio`` [-] and
+``frequency`` [Hz] per speed for root-locus studies; the ``[[study.metrics]]`` of time-domain
+studies). Text datasets are UTF-8 strings; arrays are padded with NaN.
 """
 
 from __future__ import annotations
@@ -22,22 +25,33 @@ from ..errors import CaseError
 __all__ = ["Journal", "read_points", "study_fingerprint", "write_points"]
 
 
-def study_fingerprint(task):
-    """The :class:`~vtcs.results.fingerprint.Fingerprint` that makes two points comparable: the
-    analysis settings, the base overrides, the code and the content of the vehicle's files."""
+def study_fingerprint(case, out_dir: Path, design: bool = True):
+    """The :class:`~vtcs.results.fingerprint.Fingerprint` that makes two study files comparable: the
+    whole case (every variant, the study), the code and the content of every file the case reads.
+
+    ``design = False`` leaves out what only chooses the points (the ranges, the design, samples,
+    seed, figures): two studies equal in that are the same computation at each point, so a study
+    extended by new points (``--extend``) keeps its finished ones.
+    """
+    import tomli_w
+
+    from ..cases.inputs import case_files
     from ..results.fingerprint import fingerprint
-    from ..vehicle import vehicle_files
 
-    settings = json.dumps({"vehicle": task.vehicle, "base": task.base, "analysis": task.analysis,
-                           "range": task.range_ms, "method": task.method, "tol": task.tol_ms,
-                           "speeds": task.speeds_ms}, sort_keys=True)
-    return fingerprint(settings, vehicle_files(task.vehicle))
+    files = {}
+    for variant in case.variants_resolved():
+        files.update({f"{variant.variant}: {k}": v for k, v in case_files(variant, out_dir).items()})
+    table = case.to_table()
+    if not design:
+        table["study"] = {k: v for k, v in table["study"].items()
+                          if k not in ("parameters", "design", "samples", "seed", "figures", "name")}
+    return fingerprint(tomli_w.dumps(table), files)
 
 
-def read_points(path: Path, expected) -> tuple[dict[str, dict], list[str]]:
+def read_points(path: Path, expected, attribute: str = "input_fingerprint") -> tuple[dict[str, dict], list[str]]:
     """Finished points of an existing study file and why they cannot be used: ``(records, [])`` when the
-    file was computed from the inputs ``expected`` (a Fingerprint) describes, ``({}, reasons)`` when
-    not (``({}, [])`` when there is no file)."""
+    file was computed from the inputs ``expected`` (a Fingerprint of the kind stored in the root
+    attribute ``attribute``) describes, ``({}, reasons)`` when not (``({}, [])`` when there is no file)."""
     import h5py
 
     from ..results.fingerprint import Fingerprint
@@ -46,7 +60,7 @@ def read_points(path: Path, expected) -> tuple[dict[str, dict], list[str]]:
         return {}, []
     try:
         with h5py.File(path, "r") as h5:
-            changes = expected.changes(Fingerprint.from_json(h5.attrs.get("input_fingerprint", "")))
+            changes = expected.changes(Fingerprint.from_json(h5.attrs.get(attribute, "")))
             if changes:
                 return {}, changes
             g = h5["points"]
@@ -55,7 +69,7 @@ def read_points(path: Path, expected) -> tuple[dict[str, dict], list[str]]:
             for i, key in enumerate(keys):
                 rec = {}
                 for name, ds in g.items():
-                    if name in ("key", "series"):
+                    if name in ("key", "series", "variant") or name.startswith("input:"):
                         continue
                     v = ds[i]
                     rec[name] = v.decode() if isinstance(v, bytes) else (v.tolist() if isinstance(v, np.ndarray)
@@ -67,35 +81,53 @@ def read_points(path: Path, expected) -> tuple[dict[str, dict], list[str]]:
     return records, []
 
 
-def write_points(path: Path, records: dict[str, dict], series: dict[str, str], study_toml: str,
-                 inputs, analysis: str) -> None:
-    """Rewrite the study file with all finished ``records`` (atomically)."""
+def _column(values: list) -> tuple[np.ndarray, bool]:
+    """One dataset of a record field over all points: ``(data, is_text)``; arrays padded with NaN."""
+    present = [v for v in values if v is not None]
+    if present and all(isinstance(v, str) for v in present):
+        return np.array(["" if v is None else v for v in values], dtype=str), True
+    if any(isinstance(v, (list, tuple, np.ndarray)) for v in present):
+        width = max(len(v) for v in present)
+        rows = [np.full(width, np.nan) if v is None else np.pad(np.asarray(v, float), (0, width - len(v)),
+                                                                  constant_values=np.nan) for v in values]
+        return np.array(rows), False
+    return np.array([np.nan if v is None else float(v) for v in values]), False
+
+
+def write_points(path: Path, records: dict[str, dict], study_toml: str, inputs, point_inputs, analysis: str,
+                 units: dict[str, tuple[str, str]]) -> None:
+    """Rewrite the study file with all finished ``records`` (atomically): per point its key,
+    variant, series, the value of every swept key (``input:<key>``), status, error, wall time,
+    version, revision and every output (``units``: name -> (unit, description))."""
+    import json
+
     import h5py
 
     from ..results.hdf5 import atomic_output, write_dataset, write_metadata
 
     keys = list(records)
+    meta = [json.loads(k) for k in keys]
     with atomic_output(path) as tmp, h5py.File(tmp, "w") as h5:
         write_metadata(h5, "study", study_toml)
         h5.attrs["input_fingerprint"] = inputs.to_json()
+        h5.attrs["point_fingerprint"] = point_inputs.to_json()
         h5.attrs["analysis"] = analysis
         g = h5.create_group("points")
-        strings = {"key": keys, "series": [series[k] for k in keys],
-                   "status": [records[k]["status"] for k in keys], "error": [records[k]["error"] for k in keys]}
-        for name, vals in strings.items():
-            write_dataset(g, name, np.array(vals, dtype=str), "")
-        ok = [records[k] for k in keys]
-        if analysis == "critical_speed":
-            write_dataset(g, "speed", [r.get("speed", np.nan) for r in ok], "m/s", "smallest bifurcation point")
-            write_dataset(g, "frequency", [r.get("frequency", np.nan) for r in ok], "Hz", "unstable mode")
-            write_dataset(g, "mode", np.array([r.get("mode", "") for r in ok], dtype=str), "", "unstable mode")
-        else:
-            width = max((len(r["min_damping_ratio"]) for r in ok if "min_damping_ratio" in r), default=0)
-            nan = [np.nan] * width
-            write_dataset(g, "min_damping_ratio", np.array([r.get("min_damping_ratio", nan) for r in ok]),
-                          "1", "least damping ratio per speed")
-            write_dataset(g, "frequency", np.array([r.get("frequency", nan) for r in ok]), "Hz",
-                          "frequency of the least damped mode per speed")
+        write_dataset(g, "key", np.array(keys, dtype=str), "")
+        write_dataset(g, "variant", np.array([m.get("variant", "") for m in meta], dtype=str), "")
+        write_dataset(g, "series", np.array([m["series"] for m in meta], dtype=str), "")
+        swept = sorted({n for m in meta for n, _ in m["values"]})
+        for name in swept:
+            vals = [dict(m["values"]).get(name) for m in meta]
+            write_dataset(g, f"input:{name}", np.array([np.nan if v is None else float(v) for v in vals]), "",
+                          f"value of {name} at the point (NaN: not set by it)")
+        fields = []
+        for r in records.values():
+            fields += [f for f in r if f not in fields]
+        for name in fields:
+            data, text = _column([records[k].get(name) for k in keys])
+            unit, description = units.get(name, ("s" if name == "wall_s" else "", ""))
+            write_dataset(g, name, data, "" if text else unit, description)
 
 
 class Journal:

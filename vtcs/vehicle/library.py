@@ -7,7 +7,7 @@ from pathlib import Path
 
 from track.parameters import ParameterSet, did_you_mean
 
-from ..case import read_toml
+from ..cases.files import read_toml
 from ..errors import ModelError
 from .model import Vehicle
 

@@ -7,7 +7,7 @@ import pytest
 import track
 from track import TrackError, TrackStabilityError
 from vtcs.cosim.compiled import compile_vehicle
-from vtcs.cosim.run_case import load_run_case
+from vtcs.cosim.runner import run_variants
 from vtcs.cosim.result import FileChannels
 from vtcs.cosim.simulation import CoSimulation, OutputPoint
 from vtcs.cosim.static import GRAVITY, static_wheelset_loads
@@ -125,8 +125,8 @@ contact = { wheel = "hollow_worn", wear_depth_mm = 1.0 }
 def test_run_case_variants_merge_over_the_base(tmp_path):
     p = tmp_path / "case.toml"
     p.write_text(CASE)
-    std, worn = load_run_case(p)
-    assert (std.name, worn.name) == ("standard", "worn")
+    std, worn = run_variants(p)
+    assert (std.variant, worn.variant) == ("standard", "worn")
     assert std.contact.wheel == "S1002" and worn.contact.wheel == "hollow_worn"
     assert worn.contact.wear_depth_mm == 1.0 and worn.run.speed_kmh == 300.0
 
@@ -134,8 +134,8 @@ def test_run_case_variants_merge_over_the_base(tmp_path):
 @pytest.mark.parametrize("change, message", [
     (("[run]", "[rum]"), "unknown key 'rum'; did you mean 'run'"),
     (("wear_depth_mm = 1.0", "wear_dept_mm = 1.0"), "unknown key 'wear_dept_mm'"),
-    (("distance_m = 100.0", "distance_m = -1.0"), "distance_m = -1.0: must be > 0"),
-    (("speed_kmh = 300.0", "speed_kmh = 300.0\ndt = 0.01"), "dt = 0.01: expected 0 < dt <= 1e-3 s"),
+    (("distance_m = 100.0", "distance_m = -1.0"), "distance_m = -1.0 m: must be > 0"),
+    (("speed_kmh = 300.0", "speed_kmh = 300.0\ndt = 0.01"), r"dt = 0.01 s: expected \(0, 0.001\] s"),
     (('name = "worn"', 'name = "standard"'), "variant names must be unique"),
     # issue 19: these ran, or wrote outside the output folder
     (('name = "worn"', 'name = "../../x"'), r"name = '../../x': expected a plain file name"),
@@ -151,7 +151,7 @@ def test_bad_run_cases_are_named(tmp_path, change, message):
     p = tmp_path / "case.toml"
     p.write_text(CASE.replace(*change))
     with pytest.raises(CaseError, match=message):
-        load_run_case(p)
+        run_variants(p)
 
 
 @pytest.mark.slow

@@ -9,7 +9,7 @@ import pytest
 import track
 import vtcs
 from track.profiles import rail_60e1
-from vtcs.case import read_toml
+from vtcs.cases import read_toml
 from vtcs.contact import s1002
 from vtcs.cosim import WheelsetContactModel
 from vtcs.cosim.energy import constraint_power, system_energy

@@ -8,10 +8,11 @@ from scipy.optimize import brentq, fsolve
 import track
 from track.profiles import rail_60e1
 from turnouts import KeySection, Panel, PlainLine, Rail, Route, Turnout, no18, no18_parameters
-from vtcs.cosim.route_case import RouteSpec, TurnoutSpec, build_route
+from vtcs.cases.route import RouteSpec, TurnoutSpec
+from vtcs.cosim.route_case import build_route
 from vtcs.cosim.route_contact import RouteContact, mirrored_table
 from vtcs.cosim.route_supports import route_supports
-from vtcs.cosim.run_case import load_run_case
+from vtcs.cosim.runner import run_variants
 from vtcs.cosim.simulation import CoSimulation
 from vtcs.errors import CaseError, ModelError
 
@@ -232,19 +233,19 @@ start_m = 100.0
 def test_route_case_round_trips_and_bad_input_is_named(tmp_path):
     path = tmp_path / "case.toml"
     path.write_text(CASE)
-    (case,) = load_run_case(path)
+    (case,) = run_variants(path)
     assert case.route.turnouts == [TurnoutSpec("A", 100.0)]
     (tmp_path / "again.toml").write_text(case.to_toml())
-    assert load_run_case(tmp_path / "again.toml")[0].route == case.route
+    assert run_variants(tmp_path / "again.toml")[0].route == case.route
     path.write_text(CASE.replace('layout = "A"', 'layout = "b"'))
     with pytest.raises(CaseError, match=r"layout = 'b': unknown layout; expected one of A, B.*did you mean 'B'"):
-        load_run_case(path)
+        run_variants(path)
     path.write_text(CASE.replace("start_m", "start"))
     with pytest.raises(CaseError, match=r"unknown key 'start'.*did you mean 'start_m'"):
-        load_run_case(path)
+        run_variants(path)
     path.write_text(CASE.replace("[[route.turnouts]]", "[route]\nstation_tolerance_um = -1\n[[route.turnouts]]"))
     with pytest.raises(CaseError, match=r"station_tolerance_um = -1.0: must be > 0"):
-        load_run_case(path)
+        run_variants(path)
 
 
 @pytest.mark.slow

@@ -12,7 +12,7 @@ from vtcs.contact import s1002
 from vtcs.contact.table_cache import TableCache, TableCacheWarning
 from vtcs.cosim import WheelsetContactModel
 from vtcs.cosim.route_contact import RouteContact
-from vtcs.cosim.run_case import load_run_case
+from vtcs.cosim.runner import run_variants
 from vtcs.cosim.runner import table_cache_folder
 from vtcs.errors import CaseError
 
@@ -126,16 +126,16 @@ def test_case_key_names_the_folder_relative_to_the_case_file(tmp_path):
     path = tmp_path / "study" / "case.toml"
     path.parent.mkdir()
     path.write_text(CASE)
-    (case,) = load_run_case(path)
+    (case,) = run_variants(path)
     assert case.route.table_cache == "tables"
     assert table_cache_folder(case, path) == tmp_path / "study" / "tables"
     assert table_cache_folder(case, path, tmp_path / "cli") == tmp_path / "cli"     # vtcs run --table-cache
     path.write_text(CASE.replace('"tables"', f'"{tmp_path / "abs"}"'))
-    assert table_cache_folder(load_run_case(path)[0], path) == tmp_path / "abs"
+    assert table_cache_folder(run_variants(path)[0], path) == tmp_path / "abs"
     path.write_text(CASE.replace('table_cache = "tables"\n', ""))
-    assert table_cache_folder(load_run_case(path)[0], path) is None          # no cache unless asked
+    assert table_cache_folder(run_variants(path)[0], path) is None          # no cache unless asked
     path.write_text(CASE.replace("table_cache", "table_cahce"))
     with pytest.raises(CaseError, match=r"unknown key 'table_cahce'.*did you mean 'table_cache'"):
-        load_run_case(path)
+        run_variants(path)
     args = build_parser().parse_args(["run", str(path), "--table-cache", "somewhere"])
     assert str(args.table_cache) == "somewhere"

@@ -6,7 +6,8 @@ import pytest
 
 from vtcs.errors import CaseError
 from vtcs.results import read_attrs
-from vtcs.study import load_study, run_study
+from vtcs.cases import load_case
+from vtcs.study import run_study
 from vtcs.study.points import design_points
 
 STUDY = """
@@ -21,20 +22,20 @@ name = "single_wheelset"
 range_kmh = [5.0, 1500.0]
 tol_kmh = 0.01
 
-[[parameters]]
+[[study.parameters]]
 name = "conicity"
 lower = 0.05
 upper = 0.3
 count = 3
 
-[[parameters]]
+[[study.parameters]]
 name = ["k_y", "k_yaw"]
 label = "both springs"
 lower = 5.0e5
 upper = 1.5e6
 step = 5.0e5
 
-[[figures]]
+[[study.figures]]
 title = "SBP"
 file = "sbp.png"
 parameters = ["conicity"]
@@ -44,14 +45,18 @@ parameters = ["conicity"]
 def study(tmp_path, design="one_at_a_time", text=STUDY):
     p = tmp_path / "study.toml"
     p.write_text(text.replace("{design}", design))
-    return load_study(p)
+    return load_case(p)
+
+
+def points(case):
+    return [p for v in case.variants_resolved() for p in design_points(v)]
 
 
 def test_designs(tmp_path):
-    oat = design_points(study(tmp_path))
+    oat = points(study(tmp_path))
     assert len(oat) == 3 + 3
     assert oat[3].values == (("k_y", 5.0e5), ("k_yaw", 5.0e5))   # varied together
-    grid = design_points(study(tmp_path, "grid"))
+    grid = points(study(tmp_path, "grid"))
     assert len(grid) == 9
 
 
@@ -99,10 +104,12 @@ def test_interrupted_study_keeps_finished_points(tmp_path, monkeypatch):
 def test_changed_settings_run_again_and_the_old_file_is_kept(tmp_path, capsys):
     first = run_study(study(tmp_path), tmp_path / "out", executor="serial", progress=False)
     changed = study(tmp_path, text=STUDY.replace("tol_kmh = 0.01", "tol_kmh = 0.1"))
+    with pytest.raises(CaseError, match=r"other inputs \(the case settings changed\); not mixed .* --restart"):
+        run_study(changed, tmp_path / "out", executor="serial", progress=False)
     capsys.readouterr()
-    again = run_study(changed, tmp_path / "out", executor="serial", progress=False)
+    again = run_study(changed, tmp_path / "out", executor="serial", progress=False, restart=True)
     assert again.computed == 6
-    assert "not reused (the case settings changed)" in capsys.readouterr().err
+    assert "--restart: moved to study.stale-" in capsys.readouterr().err
     kept = list((tmp_path / "out").glob("study.stale-*.h5"))
     assert len(kept) == 1 and "tol_kmh = 0.01" in read_attrs(kept[0])["case_toml"] and first.computed == 6
     assert "tol_kmh = 0.1" in read_attrs(again.path)["case_toml"]
@@ -123,10 +130,11 @@ def test_a_vehicle_file_edited_in_place_is_not_reused(tmp_path, capsys):
     head, tail = body.split("[parameters.k_y]", 1)
     value = tail.split("value = ", 1)[1].split("\n", 1)[0]
     params.write_text(head + "[parameters.k_y]" + tail.replace(f"value = {value}", f"value = {2 * float(value)}", 1))
-    capsys.readouterr()
-    second = run_study(study(tmp_path, text=text), tmp_path / "out", executor="serial", progress=False)
-    err = capsys.readouterr().err
-    assert second.computed == 6 and "the vehicle parameters.toml changed" in err and str(params) in err
+    with pytest.raises(CaseError) as refused:
+        run_study(study(tmp_path, text=text), tmp_path / "out", executor="serial", progress=False)
+    assert "the run: vehicle parameters.toml changed" in str(refused.value) and str(params) in str(refused.value)
+    second = run_study(study(tmp_path, text=text), tmp_path / "out", executor="serial", progress=False, restart=True)
+    assert second.computed == 6
     assert second.records != first.records
     assert run_study(study(tmp_path, text=text), tmp_path / "out", executor="serial", progress=False).computed == 0
 
@@ -140,8 +148,8 @@ def test_points_without_sbp_are_recorded_not_raised(tmp_path):
 
 def test_points_that_cannot_be_built_stop_the_study_before_it_starts(tmp_path):
     text = STUDY.replace("lower = 0.05\nupper = 0.3", "lower = -0.3\nupper = 0.3")
-    with pytest.raises(CaseError, match=r"1 of 6 points lie outside"):   # -0.3 is outside [0, 1]
-        run_study(study(tmp_path, text=text), tmp_path / "out", executor="serial", progress=False)
+    with pytest.raises(CaseError, match=r"1 of 6 points cannot run"):   # -0.3 is outside [0, 1]
+        study(tmp_path, text=text)
     assert not (tmp_path / "out" / "study.h5").exists()
 
 
@@ -163,7 +171,7 @@ def test_process_pool_and_dask_give_the_serial_result(tmp_path):
 
 @pytest.mark.parametrize("change, message", [
     (("count = 3", "count = 1"), "need at least 2 samples"),
-    (("count = 3", "count = 3\nstep = 0.1"), "exactly one of 'count' or 'step'"),
+    (("count = 3", "count = 3\nstep = 0.1"), "one of 'count' or 'step', not both"),
     (('parameters = ["conicity"]', 'parameters = ["conicty"]'), "did you mean 'conicity'"),
     (('design = "{design}"', 'design = "random"'), "expected one of one_at_a_time, grid"),
     (("lower = 0.05", "lower = 0.5"), "lower = 0.5 must be below upper"),
@@ -173,15 +181,12 @@ def test_bad_study_files(tmp_path, change, message):
         study(tmp_path, text=STUDY.replace(*change))
 
 
-@pytest.mark.parametrize("lower, message", [(-0.05, r"lie outside the bounds .*conicity = -0.05"),
-                                            (0.0, None)])
-def test_points_outside_the_bounds_are_refused_before_the_study_starts(tmp_path, lower, message):
+@pytest.mark.parametrize("lower, message", [(-0.05, r"cannot run, e.g. .*conicity = -0.05"), (0.0, None)])
+def test_points_outside_the_bounds_are_refused_when_the_study_is_loaded(tmp_path, lower, message):
     # issue 19: a range starting below 0 failed point by point after the study had started
-    from vtcs.study.evaluate import tasks_for
-
-    spec = study(tmp_path, text=STUDY.replace("lower = 0.05", f"lower = {lower}"))
+    text = STUDY.replace("lower = 0.05", f"lower = {lower}")
     if message is None:
-        assert len(tasks_for(spec, design_points(spec))) == 6
+        assert len(points(study(tmp_path, text=text))) == 6
     else:
         with pytest.raises(CaseError, match=message):
-            tasks_for(spec, design_points(spec))
+            study(tmp_path, text=text)

@@ -12,7 +12,8 @@ from pathlib import Path
 import h5py
 import pytest
 
-from vtcs.study import load_study, run_study
+from vtcs.cases import load_case
+from vtcs.study import run_study
 
 STUDY = """
 [study]
@@ -25,12 +26,17 @@ name = "single_wheelset"
 range_kmh = [5.0, 1500.0]
 tol_kmh = 0.001
 
-[[parameters]]
+[[study.parameters]]
 name = "conicity"
 lower = 0.05
 upper = 0.4
 count = 80
 """
+
+
+def _outputs(result) -> dict:
+    """The records without their wall time (which differs from run to run)."""
+    return {k: {f: v for f, v in r.items() if f != "wall_s"} for k, r in result.records.items()}
 
 
 def _children(pid: int) -> list[int]:
@@ -84,10 +90,10 @@ def test_killed_study_leaves_no_workers_and_loses_no_finished_point(tmp_path, ho
         with h5py.File(out / "study.h5") as h5:
             kept |= {k.decode() for k in h5["points/key"][()]}
     assert len(kept) >= 4
-    spec = load_study(tmp_path / "study.toml")
+    spec = load_case(tmp_path / "study.toml")
     resumed = run_study(spec, out, executor="serial", progress=False)
     assert len(resumed.records) == 80 and not resumed.failures
     # every point finished before the kill was on disk: only the others are computed again
     assert resumed.computed == 80 - len(kept)
     fresh = run_study(spec, tmp_path / "fresh", executor="serial", progress=False)
-    assert resumed.records == fresh.records            # bit for bit: same code, same inputs
+    assert _outputs(resumed) == _outputs(fresh)          # bit for bit: same code, same inputs

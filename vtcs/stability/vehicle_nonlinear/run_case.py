@@ -1,4 +1,4 @@
-"""Running a bifurcation case (:mod:`.case`): per yaw-damper variant the brute-force runs in
+"""Running the ``[bifurcation]`` of a case (:mod:`vtcs.cases`): per yaw-damper variant the brute-force runs in
 parallel through the study executors (resumable: every finished run is kept in the output
 folder), path-following, the diagram in HDF5 and a figure in the style of paper 003.
 
@@ -23,7 +23,7 @@ from track.atomic import atomic_write, set_aside
 
 from ...errors import StabilityError
 
-__all__ = ["VariantResult", "build_model", "run_bifurcation_case"]
+__all__ = ["VariantResult", "bifurcation_inputs", "build_model", "run_bifurcation_case"]
 
 KMH = 1 / 3.6
 
@@ -40,40 +40,29 @@ class VariantResult:
 
 
 @functools.cache
-def _contact(spec, axle_load: float):
-    """Contact functions of ``spec`` (a frozen ContactSpec) at ``axle_load`` [N]; built once per
-    process (every variant of a case shares them: the KP fit costs seconds)."""
-    from track.profiles import rail_profile
-
-    from ...contact import (
-        ContactGeometry,
-        TrackProfiles,
-        WheelsetProfiles,
-        hollow_worn_wheel,
-        s1002,
-    )
+def _contact(contact, model: str, conicity: float, half_spacing: float, r0: float, axle_load: float):
+    """Contact functions of a case's ``[contact]`` (a frozen ContactSpec) by the lateral model's
+    ``contact_model``, for the nominal radius ``r0`` [m] at ``axle_load`` [N]; built once per process
+    (every variant of a case shares them: the KP fit costs seconds)."""
+    from ...contact import ContactGeometry, TrackProfiles, WheelsetProfiles
     from .contact_functions import conical_contact_functions, profile_contact_functions
     from .kp_fit import kp_fitted_contact_functions
 
-    if spec.model == "conical":
-        return conical_contact_functions(spec.conicity, spec.r0, spec.half_contact_spacing)
-    wheel = s1002() if spec.wheel == "S1002" else hollow_worn_wheel(s1002())
-    rail = rail_profile(spec.rail)
-    if spec.model == "kp_fit":
-        from ...cosim.wheel_rail import WheelsetContactModel
-
-        kp = WheelsetContactModel.build(wheel, wheel, rail, rail, gauge=spec.gauge, inclination=spec.inclination_value,
-                                        flange_back=spec.flange_back, r0=spec.r0, E=2.1e11, nu=0.28, mu=spec.mu,
-                                        table_grid=np.arange(-90, 91) * 1e-4)
-        return kp_fitted_contact_functions(kp, axle_load, name=f"{spec.wheel} / {spec.rail}, KP fit")[0]
-    geometry = ContactGeometry(WheelsetProfiles(wheel, wheel, spec.r0, spec.flange_back),
-                               TrackProfiles(rail, rail, spec.gauge, spec.inclination_value))
-    return profile_contact_functions(geometry, name=f"{spec.wheel} / {spec.rail}")
+    if model == "conical":
+        return conical_contact_functions(conicity, r0, half_spacing)
+    name = f"{contact.wheel} / {contact.rail}"
+    if model == "kp_fit":
+        kp = contact.wheelset_model(r0)
+        return kp_fitted_contact_functions(kp, axle_load, name=f"{name}, KP fit")[0]
+    wheel, rail = contact.profiles()
+    geometry = ContactGeometry(WheelsetProfiles(wheel, wheel, r0, contact.flange_back),
+                               TrackProfiles(rail, rail, contact.gauge, contact.inclination_value))
+    return profile_contact_functions(geometry, name=name)
 
 
-def build_model(case, variant):
-    """The :class:`~.model.NonlinearVehicle` of ``variant`` (contact built from ``case.contact``)."""
-    from ...vehicle.library import load_vehicle
+def build_model(case):
+    """The :class:`~.model.NonlinearVehicle` of a resolved case's ``[bifurcation]`` (contact built from
+    its ``[contact]``, the nominal radius from the vehicle's ``w1.r0``)."""
     from .lateral import lateral_projection
     from .model import (
         SMOOTH_CONTACT,
@@ -82,25 +71,44 @@ def build_model(case, variant):
         require_smooth_contact,
     )
 
-    if case.contact.model in ("table_linear", "online_kp_fastsim"):
-        require_smooth_contact(case.contact.model)
-    vehicle = lateral_projection(load_vehicle(case.vehicle), drop=tuple(case.drop_elements))
+    bif = case.bifurcation
+    if bif.contact_model in ("table_linear", "online_kp_fastsim"):
+        require_smooth_contact(bif.contact_model)
+    vehicle = lateral_projection(case.build_vehicle(), drop=tuple(bif.drop_elements))
     W = 9.81 * sum(b.mass for b in vehicle.bodies) / sum(b.kind == "wheelset" for b in vehicle.bodies)
     dampers = None
-    if variant.yaw_damper == "none":
-        dampers = {variant.damper_prefix: None}
-    elif variant.yaw_damper == "blowoff":
-        key = next((k for k in vehicle.parameters if k.startswith(variant.damper_prefix) and k.endswith(".c")), None)
-        kb = next((k for k in vehicle.parameters if k.startswith(variant.damper_prefix)
+    if bif.yaw_damper == "none":
+        dampers = {bif.damper_prefix: None}
+    elif bif.yaw_damper == "blowoff":
+        key = next((k for k in vehicle.parameters if k.startswith(bif.damper_prefix) and k.endswith(".c")), None)
+        kb = next((k for k in vehicle.parameters if k.startswith(bif.damper_prefix)
                    and k.endswith(".c_blowoff")), None)
         if key is None or kb is None:
-            raise StabilityError(f"variant {variant.name!r}: vehicle {case.vehicle!r} has no parameters "
-                                 f"{variant.damper_prefix}.c / .c_blowoff for the blow-off law")
-        dampers = {variant.damper_prefix: BlowoffLaw(float(vehicle.parameters[key].value),
-                                                     1e3 * variant.blowoff_force_kN,
-                                                     float(vehicle.parameters[kb].value))}
-    return NonlinearVehicle(vehicle, _contact(case.contact, W), mu=case.contact.mu, dampers=dampers,
-                            contact_mode=SMOOTH_CONTACT)
+            raise StabilityError(f"variant {case.variant!r}: vehicle {case.vehicle.name!r} has no parameters "
+                                 f"{bif.damper_prefix}.c / .c_blowoff for the blow-off law")
+        dampers = {bif.damper_prefix: BlowoffLaw(float(vehicle.parameters[key].value), 1e3 * bif.blowoff_force_kN,
+                                                 float(vehicle.parameters[kb].value))}
+    r0 = float(vehicle.parameters.value("w1.r0"))
+    contact = _contact(case.contact, bif.contact_model, bif.conicity, bif.half_contact_spacing, r0, W)
+    return NonlinearVehicle(vehicle, contact, mu=case.contact.mu, dampers=dampers, contact_mode=SMOOTH_CONTACT)
+
+
+def bifurcation_inputs(case):
+    """The :class:`~vtcs.results.fingerprint.Fingerprint` that makes stored brute-force runs of a
+    resolved case reusable: its vehicle (and its files' content), contact, ``[bifurcation]`` without
+    path-following and without the integrator implementation (the same method and tolerances: runs of
+    either integrator are reusable), and the code."""
+    import tomli_w
+
+    from ...cases.inputs import case_fingerprint
+
+    table = case.to_table()
+    bif = dict(table["bifurcation"])
+    bif.pop("path_following", None)
+    if "brute_force" in bif:
+        bif["brute_force"] = {k: v for k, v in bif["brute_force"].items() if k != "integrator"}
+    text = tomli_w.dumps({"vehicle": table["vehicle"], "contact": table["contact"], "bifurcation": bif})
+    return case_fingerprint(case, text=text)
 
 
 def _run_job(model, settings, speeds, span_wavelength, job):
@@ -172,21 +180,21 @@ def _stored_jobs(folder: Path, inputs, jobs, variant: str, progress: bool) -> di
     return done
 
 
-def _brute_force(case, variant, model, folder: Path, executor: str, workers, scheduler, progress):
+def _brute_force(case, model, folder: Path, executor: str, workers, scheduler, progress):
     """All brute-force jobs of a variant, reusing runs stored in ``folder``; returns series and count."""
     from ...study.executors import EXECUTORS
     from ..brute_force import AttractorSeries
     from .analysis import attractor_settings
 
-    bf = case.brute_force
+    bf = case.bifurcation.brute_force
     speeds = list(np.linspace(bf.speed_min_kmh, bf.speed_max_kmh, bf.speeds) * KMH)
     amplitudes = [a * 1e-3 for a in bf.amplitudes_mm]
     jobs = [(s, max(amplitudes, key=abs) if s == "down" else min(amplitudes, key=abs), None)
             for s in bf.sweeps if s != "independent"]
     if "independent" in bf.sweeps:
         jobs += [("independent", a, v) for a in amplitudes for v in speeds]
-    inputs = case.inputs(variant)
-    done = _stored_jobs(folder, inputs, jobs, variant.name, progress)
+    inputs = bifurcation_inputs(case)
+    done = _stored_jobs(folder, inputs, jobs, case.variant, progress)
     todo = [j for j in jobs if j not in done]
     settings = attractor_settings(model, period_guess=bf.period_guess_s, max_time=bf.max_time_s,
                                   integrator=bf.integrator)
@@ -195,7 +203,7 @@ def _brute_force(case, variant, model, folder: Path, executor: str, workers, sch
         done[job] = res
         _store_job(folder / f"{_job_name(job)}.json", inputs, job, res)
         if progress:
-            print(f"  {variant.name}: {k}/{len(todo)} jobs ({_job_name(job)})", flush=True)
+            print(f"  {case.variant}: {k}/{len(todo)} jobs ({_job_name(job)})", flush=True)
     series = [AttractorSeries(f"sweep {s} from {a * 1e3:g} mm", done[(s, a, None)], "carried state")
               for s, a, _ in jobs if _ is None]
     for a in amplitudes:
@@ -209,7 +217,7 @@ def _path_following(case, model, series) -> tuple[list, dict]:
     from ..continuation import ContinuationError, StepControl, follow_from_attractor
     from .analysis import hopf_speed, hunting_branch, nonlinear_critical_speed
 
-    pf = case.path_following
+    pf = case.bifurcation.path_following
     lo, hi = pf.speed_min_kmh * KMH, pf.speed_max_kmh * KMH
     step = StepControl(maximum=pf.max_step_kmh * KMH / 10.0)
     branches, info = [], {}
@@ -258,10 +266,11 @@ def _kmh(v):
 
 def run_bifurcation_case(case, out_dir, executor: str = "process", workers: int | None = None, scheduler=None,
                          progress: bool = True) -> list[VariantResult]:
-    """Run every variant of ``case`` into ``out_dir``: ``VARIANT.h5`` (kind ``bifurcation``),
-    ``VARIANT.png`` (paper-003 style), ``VARIANT.json`` (numbers, timings); brute-force runs are
-    kept in ``out_dir/runs/VARIANT`` (one JSON file per job) and reused when the command is repeated with
-    the same inputs (resume; :meth:`.case.BifurcationCase.inputs`)."""
+    """Run every variant of ``case`` (a :class:`~vtcs.cases.Case` with ``[bifurcation]``) into
+    ``out_dir``: ``VARIANT.h5`` (kind ``bifurcation``), ``VARIANT.png`` (paper-003 style),
+    ``VARIANT.json`` (numbers, timings); brute-force runs are kept in ``out_dir/runs/VARIANT`` (one
+    JSON file per job) and reused when the command is repeated with the same inputs (resume;
+    :func:`bifurcation_inputs`)."""
     from ...study.executors import EXECUTORS
     from ..brute_force import BifurcationDiagram
     from .figures import paper003_figure
@@ -270,37 +279,38 @@ def run_bifurcation_case(case, out_dir, executor: str = "process", workers: int 
         raise StabilityError(f"executor = {executor!r}: expected one of {sorted(EXECUTORS)}")
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    toml = case.to_toml()
     results = []
-    for variant in case.variants:
+    for variant in case.variants_resolved():
+        toml = variant.to_toml()
         t = time.perf_counter()
         if progress:
-            print(f"  {variant.name}: building the model (contact functions: a KP fit takes seconds; the first run "
+            print(f"  {variant.variant}: building the model (contact functions: a KP fit takes seconds; the first run "
                   f"in an environment also compiles the kernels)", flush=True)
-        model = build_model(case, variant)
+        model = build_model(variant)
         if progress:
-            print(f"  {variant.name}: model built in {time.perf_counter() - t:.1f} s", flush=True)
-        summary = {"case": case.name, "variant": variant.name, "model": repr(model)}
+            print(f"  {variant.variant}: model built in {time.perf_counter() - t:.1f} s", flush=True)
+        summary = {"case": case.name, "variant": variant.variant, "model": repr(model)}
         t = time.perf_counter()
-        series, computed = ([], 0) if case.brute_force is None else _brute_force(
-            case, variant, model, out / "runs" / variant.name, executor, workers, scheduler, progress)
+        bif = variant.bifurcation
+        series, computed = ([], 0) if bif.brute_force is None else _brute_force(
+            variant, model, out / "runs" / variant.variant, executor, workers, scheduler, progress)
         summary["brute_force_s"] = time.perf_counter() - t
         summary["brute_force_runs_computed"] = computed
         summary["brute_force"] = {s.name: [(a.parameter / KMH, a.kind, float(np.max(a.amplitude)) * 1e3)
                                            for a in s.attractors] for s in series}
         t = time.perf_counter()
-        if progress and case.path_following is not None:
-            print(f"  {variant.name}: path-following from {case.path_following.start} (at most "
-                  f"{case.path_following.max_points} points per branch)", flush=True)
-        branches, summary["path_following"] = ([], {}) if case.path_following is None else _path_following(
-            case, model, series)
+        if progress and bif.path_following is not None:
+            print(f"  {variant.variant}: path-following from {bif.path_following.start} (at most "
+                  f"{bif.path_following.max_points} points per branch)", flush=True)
+        branches, summary["path_following"] = ([], {}) if bif.path_following is None else _path_following(
+            variant, model, series)
         summary["path_following_s"] = time.perf_counter() - t
         outputs = {model.index(f"{b.name}.y"): f"{b.name}.y" for b in model.vehicle.bodies if b.kind == "wheelset"}
         diagram = BifurcationDiagram(series, branches, [], parameter_name="speed [m/s]", output_names=outputs,
-                                     metadata={"case": case.name, "variant": variant.name})
-        files = (out / f"{variant.name}.h5", out / f"{variant.name}.png", out / f"{variant.name}.json")
+                                     metadata={"case": case.name, "variant": variant.variant})
+        files = (out / f"{variant.variant}.h5", out / f"{variant.variant}.png", out / f"{variant.variant}.json")
         diagram.to_hdf5(files[0], toml)
-        paper003_figure(diagram, files[1], title=f"{case.name}: {variant.name}")
+        paper003_figure(diagram, files[1], title=f"{case.name}: {variant.variant}")
         atomic_write(files[2], lambda tmp: tmp.write_text(json.dumps(summary, indent=1, default=str)))
-        results.append(VariantResult(variant.name, diagram, files, summary, computed))
+        results.append(VariantResult(variant.variant, diagram, files, summary, computed))
     return results

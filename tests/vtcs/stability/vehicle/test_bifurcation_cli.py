@@ -10,18 +10,22 @@ from vtcs.cli import main
 from vtcs.errors import CaseError
 from vtcs.stability.brute_force import ATTRACTOR_KINDS
 from vtcs.stability.vehicle_nonlinear import NonSmoothContactError
-from vtcs.stability.vehicle_nonlinear.case import load_bifurcation_case
+from vtcs.cases import load_case as load_bifurcation_case
+from vtcs.stability.vehicle_nonlinear.run_case import bifurcation_inputs
 
 BASE = """
 name = "tiny"
-vehicle = "railhunt17"
+[vehicle]
+name = "railhunt17"
 [contact]
-model = "{model}"
+mu = 0.4
+[bifurcation]
+contact_model = "{model}"
 [[variants]]
 name = "linear"
 """
 BRUTE = """
-[brute_force]
+[bifurcation.brute_force]
 speed_min_kmh = 200.0
 speed_max_kmh = 300.0
 speeds = 2
@@ -31,7 +35,7 @@ max_time_s = 4.0
 period_guess_s = 0.4
 """
 PATH = """
-[path_following]
+[bifurcation.path_following]
 speed_min_kmh = {lo}
 speed_max_kmh = {hi}
 start = "{start}"
@@ -49,7 +53,7 @@ def test_misspelt_key_and_choice_get_did_you_mean(tmp_path):
     with pytest.raises(CaseError, match=r"unknown key 'speed_max_kph'.*speed_max_kmh"):
         load_bifurcation_case(_case(tmp_path, BASE.format(model="conical") + BRUTE.replace("speed_max_kmh",
                                                                                           "speed_max_kph")))
-    with pytest.raises(CaseError, match=r"contact.model = 'kp_fitt'.*did you mean 'kp_fit'"):
+    with pytest.raises(CaseError, match=r"bifurcation.contact_model = 'kp_fitt'.*did you mean 'kp_fit'"):
         load_bifurcation_case(_case(tmp_path, BASE.format(model="kp_fitt") + BRUTE))
     with pytest.raises(CaseError, match="nothing to do"):
         load_bifurcation_case(_case(tmp_path, BASE.format(model="conical")))
@@ -61,26 +65,27 @@ def test_integrator_key_does_not_change_the_inputs(tmp_path):
     """Stored runs stay reusable across integrators (same method and tolerances)."""
     a = load_bifurcation_case(_case(tmp_path, BASE.format(model="conical") + BRUTE))
     b = load_bifurcation_case(_case(tmp_path, BASE.format(model="conical") + BRUTE + 'integrator = "scipy"\n'))
-    assert b.brute_force.integrator == "scipy" and a.brute_force.integrator == "auto"
-    assert a.inputs(a.variants[0]) == b.inputs(b.variants[0])
+    assert b.bifurcation.brute_force.integrator == "scipy" and a.bifurcation.brute_force.integrator == "auto"
+    assert bifurcation_inputs(a.variants_resolved()[0]) == bifurcation_inputs(b.variants_resolved()[0])
 
 
-def test_contact_lengths_are_mm_as_in_run_cases(tmp_path):
-    """The [contact] keys of a bifurcation case use mm and 'a:b' as vtcs run cases do; metres in a
-    mm key, a bad inclination and the old SI keys are errors naming the key."""
+def test_contact_is_the_one_contact_section(tmp_path):
+    """The [contact] of a bifurcation case is that of every case (mm and 'a:b'); metres in a mm key, a
+    bad inclination and a key of the earlier bifurcation format are errors naming the key (and where
+    it moved)."""
     def with_contact(line):
         return _case(tmp_path, BASE.format(model="conical").replace("[contact]\n", f"[contact]\n{line}\n") + BRUTE)
 
     case = load_bifurcation_case(_case(tmp_path, BASE.format(model="conical") + BRUTE))
-    assert (case.contact.gauge, case.contact.r0, case.contact.inclination_value) == (1.435, 0.43, 1 / 40)
+    assert (case.contact.gauge, case.contact.inclination_value, case.contact.mu) == (1.435, 1 / 40, 0.4)
     with pytest.raises(CaseError, match=r"contact.gauge_mm = 1.435: expected a gauge in mm"):
         load_bifurcation_case(with_contact("gauge_mm = 1.435"))
-    with pytest.raises(CaseError, match=r"contact.r0_mm = 0.43: expected a wheel radius in mm"):
-        load_bifurcation_case(with_contact("r0_mm = 0.43"))
+    with pytest.raises(CaseError, match=r"\[contact\] r0_mm -> the vehicle parameter w1.r0"):
+        load_bifurcation_case(with_contact("r0_mm = 430.0"))
     with pytest.raises(CaseError, match=r"contact.inclination = '1/40': expected 'a:b'"):
         load_bifurcation_case(with_contact("inclination = '1/40'"))
-    with pytest.raises(CaseError, match=r"unknown key 'r0_m'.*r0_mm"):
-        load_bifurcation_case(with_contact("r0_m = 0.43"))
+    with pytest.raises(CaseError, match=r"unknown key 'muu'.*did you mean 'mu'"):
+        load_bifurcation_case(with_contact("muu = 0.43"))
 
 
 def test_non_smooth_contact_for_path_following_names_the_smooth_alternative(tmp_path):
