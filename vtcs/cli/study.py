@@ -61,4 +61,6 @@ def run(args: argparse.Namespace) -> int:
         print(f"no SBP in range: {key}: {msg}")
     for key, err in list(res.failures.items())[:10]:
         print(f"failed: {key}: {err}")
+    for key, msg in list(res.incomplete.items())[:10]:
+        print(f"incomplete: {key}: {msg}")
     return 0 if not res.failures else 3

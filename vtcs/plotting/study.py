@@ -34,10 +34,10 @@ def _by_against(result, key: str, metric: str) -> dict[str, tuple[np.ndarray, np
     curves: dict[str, list] = {}
     for k, rec in result.records.items():
         m = json.loads(k)
-        values = dict(m["values"])
+        values = {n: float(v) for n, v in m["values"]}
         if key not in values:
             continue
-        rest = ", ".join(f"{n} = {v:.4g}" for n, v in m["values"] if n != key)
+        rest = ", ".join(f"{n} = {v:.4g}" for n, v in values.items() if n != key)
         label = ", ".join(s for s in ((m["variant"] if len(result.case.variants) else ""), rest) if s)
         y = rec.get(metric, np.nan) if rec["status"] == "ok" else np.nan
         curves.setdefault(label or metric, []).append((values[key], y))

@@ -107,7 +107,8 @@ def _run(case, workdir, metrics, history: Path | None = None) -> dict:
     sim, conicity = build_simulation(case, Path(workdir))
     res = sim.run(case.run.distance_m, path=history, output_dt=1.0 / case.run.output_rate_hz,
                   case_toml=case.to_toml() if history else "", progress=False)
-    return {"equivalent_conicity_3mm": conicity, **evaluate_metrics(res, case, metrics)}
+    values, problems = evaluate_metrics(res, case, metrics)
+    return {"equivalent_conicity_3mm": conicity, **values, **({"error": "; ".join(problems)} if problems else {})}
 
 
 def swept_kind(case, key: str) -> str:

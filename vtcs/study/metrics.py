@@ -112,10 +112,14 @@ def _rms(result, case, spec) -> float:
     return max(float(np.sqrt(np.mean(x * x))) for x in signals)
 
 
-@register_metric("max_abs", "channel", "largest absolute value (band-passed to band_hz if given)")
+@register_metric("max_abs", "channel", "largest absolute value (band-passed to band_hz if given); samples where "
+                 "the channel is undefined (NaN: Y/Q of a lifted wheel) are left out")
 def _max_abs(result, case, spec) -> float:
     signals, _ = _signals(result, case, spec)
-    return max(float(np.max(np.abs(x))) for x in signals)
+    defined = [x[np.isfinite(x)] for x in signals]
+    if not any(x.size for x in defined):
+        raise CaseError(f"{spec.channel}: no defined sample after settling")
+    return max(float(np.max(np.abs(x))) for x in defined if x.size)
 
 
 def _spectrum(result, case, spec, name: str):
@@ -208,15 +212,18 @@ def _least_damped_mode(result, case, spec) -> str:
     return str(_least_damped(case)[1])
 
 
-def evaluate_metrics(result, case, specs) -> dict[str, float | str]:
-    """Every metric of ``specs`` on ``result`` (an error names the metric)."""
-    out = {}
+def evaluate_metrics(result, case, specs) -> tuple[dict[str, float | str], list[str]]:
+    """Every metric of ``specs`` on ``result`` and why any could not be computed: a metric the record
+    does not allow (a record shorter than a Sperling window, a band above Nyquist) is NaN and its
+    reason, naming the metric, is in the list; the other metrics of the run are kept."""
+    out, problems = {}, []
     for spec in specs:
         try:
             out[spec.name] = METRICS[spec.kind].fn(result, case, spec)
-        except (ValueError, KeyError) as exc:
-            raise CaseError(f"metric {spec.name!r} ({spec.kind}): {exc}") from None
-    return out
+        except (ValueError, KeyError, ArithmeticError) as exc:
+            out[spec.name] = "" if METRICS[spec.kind].unit == "" else np.nan
+            problems.append(f"{spec.name} not computed: {str(exc).strip(chr(34) + chr(39))}")
+    return out, problems
 
 
 def metric_unit(spec, result_units: dict[str, str] | None = None) -> str:

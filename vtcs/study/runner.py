@@ -95,6 +95,11 @@ class StudyResult:
         return {k: r["error"] for k, r in self.records.items() if r["status"] not in ("ok", "no_sbp")}
 
     @property
+    def incomplete(self) -> dict[str, str]:
+        """``key -> message`` of points that ran but where some metric could not be computed."""
+        return {k: r["error"] for k, r in self.records.items() if r["status"] == "ok" and r["error"]}
+
+    @property
     def without_sbp(self) -> dict[str, str]:
         """``key -> message`` of points whose range holds no SBP (a result, not an error)."""
         return {k: r["error"] for k, r in self.records.items() if r["status"] == "no_sbp"}
