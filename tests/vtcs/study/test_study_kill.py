@@ -97,3 +97,52 @@ def test_killed_study_leaves_no_workers_and_loses_no_finished_point(tmp_path, ho
     assert resumed.computed == 80 - len(kept)
     fresh = run_study(spec, tmp_path / "fresh", executor="serial", progress=False)
     assert _outputs(resumed) == _outputs(fresh)          # bit for bit: same code, same inputs
+
+
+def _finished(out: Path) -> set[str]:
+    """Points on disk: in the study file or journaled (a line torn by a kill does not count)."""
+    done = set()
+    journal = out / "study.h5.journal"
+    for line in journal.read_text().splitlines() if journal.exists() else ():
+        try:
+            done.add(json.loads(line)["key"])
+        except ValueError:
+            pass
+    if (out / "study.h5").exists():
+        with h5py.File(out / "study.h5") as h5:
+            done |= {k.decode() for k in h5["points/key"][()]}
+    return done
+
+
+@pytest.mark.slow
+def test_three_kills_at_random_points_resume_to_the_uninterrupted_study(tmp_path):
+    """kill -9 of the real CLI three times, each after a random number of new points (seeded), then
+    the same command to the end: every point once, equal to the uninterrupted study bit for bit."""
+    import random
+
+    (tmp_path / "study.toml").write_text(STUDY)
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "vtcs", "study", str(tmp_path / "study.toml"), "-o", str(out), "-j", "2",
+           "--no-progress"]
+    rng = random.Random(14)
+    for _ in range(3):
+        before = len(_finished(out))
+        wait_for = before + rng.randint(1, 12)
+        proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env={**os.environ})
+        deadline = time.monotonic() + 240
+        while time.monotonic() < deadline and proc.poll() is None and len(_finished(out)) < wait_for:
+            time.sleep(0.02)
+        assert proc.poll() is None, "the study ended before it could be killed"
+        proc.kill()
+        proc.wait(timeout=30)
+        assert len(_finished(out)) >= before          # nothing finished before is lost
+    kept = len(_finished(out))
+    assert kept < 80
+    done = subprocess.run(cmd, capture_output=True, text=True, env={**os.environ}, timeout=600)
+    assert done.returncode == 0, done.stderr
+    assert f"80 points in {out / 'study.h5'} ({80 - kept} computed now, {kept} from the file)" in done.stdout
+    case = load_case(tmp_path / "study.toml")
+    resumed = run_study(case, out, executor="serial", progress=False)
+    assert resumed.computed == 0 and len(resumed.records) == 80
+    fresh = run_study(case, tmp_path / "fresh", executor="serial", progress=False)
+    assert _outputs(resumed) == _outputs(fresh)
