@@ -8,7 +8,7 @@ from pathlib import Path
 
 from ..errors import CaseError
 
-__all__ = ["moved_keys", "read_toml"]
+__all__ = ["moved_keys", "parse_toml", "read_toml"]
 
 
 def read_toml(path: str | Path) -> dict:
@@ -23,6 +23,14 @@ def read_toml(path: str | Path) -> dict:
         raise CaseError(f"{path}: is a folder, expected a TOML file") from None
     except tomllib.TOMLDecodeError as exc:
         raise CaseError(f"{path}: not valid TOML: {exc}") from None
+
+
+def parse_toml(text: str, where: str) -> dict:
+    """Parse TOML text (a case stored in a result file); errors name ``where``."""
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise CaseError(f"{where}: not valid TOML: {exc}") from None
 
 
 #: keys of the bifurcation case format before the one case model: key -> where it is now

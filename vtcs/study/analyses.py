@@ -8,7 +8,9 @@ the range) raises :class:`~vtcs.errors.StabilityError`; bad input raises ``Value
 Registering a new analysis is one function and one :func:`register_analysis`.
 
 Shipped: ``critical_speed`` (smallest bifurcation point of the linear model), ``root_locus`` (the
-least damped mode at each speed), ``run`` (a co-simulation and its ``[[study.metrics]]``).
+least damped mode at each speed), ``run`` (a co-simulation and its ``[[study.metrics]]``),
+``bifurcation`` (brute force and path-following of the nonlinear lateral model: the nonlinear
+critical speed and the lowest fold).
 """
 
 from __future__ import annotations
@@ -109,6 +111,24 @@ def _run(case, workdir, metrics, history: Path | None = None) -> dict:
                   case_toml=case.to_toml() if history else "", progress=False)
     values, problems = evaluate_metrics(res, case, metrics)
     return {"equivalent_conicity_3mm": conicity, **values, **({"error": "; ".join(problems)} if problems else {})}
+
+
+@register_analysis("bifurcation", "bifurcation",
+                   {"nonlinear_critical_speed": ("m/s", "lowest speed with an oscillating brute-force attractor or "
+                                                        "a stable periodic orbit (BifurcationDiagram.lowest_oscillating)"),
+                    "fold_speed": ("m/s", "lowest fold of the path-followed hunting branches (NaN: none followed)")},
+                   description="brute force and path-following of the nonlinear lateral model")
+def _bifurcation(case, workdir, metrics) -> dict:
+    import hashlib
+
+    from ..stability.vehicle_nonlinear.run_case import run_bifurcation_case
+
+    # each point in its own folder (its stored brute-force runs resume like vtcs bifurcation's)
+    folder = Path(workdir) / "bifurcation" / hashlib.sha256(case.to_toml().encode()).hexdigest()[:16]
+    (res,) = run_bifurcation_case(case, folder, executor="serial", progress=False)
+    folds = [info["fold_kmh"] / 3.6 for info in res.summary["path_following"].values()
+             if info.get("fold_kmh") is not None]
+    return {"nonlinear_critical_speed": res.diagram.lowest_oscillating(), "fold_speed": min(folds, default=np.nan)}
 
 
 def swept_kind(case, key: str) -> str:

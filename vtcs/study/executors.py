@@ -56,6 +56,23 @@ def _worker_start() -> None:
             os._exit(1)
 
 
+#: thread-count variables of the BLAS / OpenMP libraries numpy and scipy load
+THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "BLIS_NUM_THREADS")
+
+
+def _spawn_single_threaded(create):
+    """``create()`` with the BLAS thread counts set to 1 for the processes it spawns (one worker per
+    core: two workers each running two BLAS threads on two cores ran every point 46 % slower,
+    benchmarks/bench_study.py); a value the user set is kept."""
+    unset = [v for v in THREAD_VARIABLES if v not in os.environ]
+    os.environ.update({v: "1" for v in unset})
+    try:
+        return create()
+    finally:
+        for v in unset:
+            os.environ.pop(v, None)
+
+
 @register_executor("process")
 def _process(function: Callable, items: list, workers: int | None, scheduler) -> Iterator:
     import functools
@@ -63,7 +80,8 @@ def _process(function: Callable, items: list, workers: int | None, scheduler) ->
 
     n = workers or os.cpu_count() or 1
     # spawn: a clean interpreter per worker, safe with numba and BLAS threads
-    pool = multiprocessing.get_context("spawn").Pool(min(n, max(1, len(items))), initializer=_worker_start)
+    pool = _spawn_single_threaded(lambda: multiprocessing.get_context("spawn").Pool(
+        min(n, max(1, len(items))), initializer=_worker_start))
     try:
         yield from pool.imap_unordered(functools.partial(_tagged, function), items)
         pool.close()
@@ -101,4 +119,5 @@ def local_cluster(n_workers: int):
         raise ImportError("--dask-local needs dask.distributed: pip install 'vtcs[dist]'") from None
     if n_workers < 1:
         raise ValueError(f"--dask-local {n_workers}: need at least 1 worker")
-    return LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True, dashboard_address=None)
+    return _spawn_single_threaded(lambda: LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
+                                                       dashboard_address=None))

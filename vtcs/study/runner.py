@@ -45,6 +45,26 @@ class StudyResult:
     path: Path
     computed: int
 
+    @classmethod
+    def open(cls, path: str | Path) -> StudyResult:
+        """The finished points of a study file (``study.h5``) as a result, for figures and tables
+        (its case is read from the file: the vehicle names a shipped set or an absolute folder)."""
+        import h5py
+
+        from ..cases import case_from_table
+        from ..cases.files import parse_toml
+        from .store import read_records
+
+        path = Path(path)
+        try:
+            with h5py.File(path, "r") as h5:
+                text = h5.attrs["case_toml"]
+                text = text.decode() if isinstance(text, bytes) else text
+        except (OSError, KeyError) as err:
+            raise CaseError(f"{path}: not a study file ({err})") from None
+        case = case_from_table(parse_toml(text, f"{path} (its case)"), f"{path} (its case)")
+        return cls(case, read_records(path), path, 0)
+
     @property
     def spec(self):
         """The ``[study]`` section."""

@@ -22,7 +22,7 @@ import numpy as np
 
 from ..errors import CaseError
 
-__all__ = ["Journal", "read_points", "study_fingerprint", "write_points"]
+__all__ = ["Journal", "read_points", "read_records", "study_fingerprint", "write_points"]
 
 
 def study_fingerprint(case, out_dir: Path, design: bool = True):
@@ -63,22 +63,35 @@ def read_points(path: Path, expected, attribute: str = "input_fingerprint") -> t
             changes = expected.changes(Fingerprint.from_json(h5.attrs.get(attribute, "")))
             if changes:
                 return {}, changes
-            g = h5["points"]
-            keys = [k.decode() for k in g["key"][()]]
-            records: dict[str, dict] = {}
-            for i, key in enumerate(keys):
-                rec = {}
-                for name, ds in g.items():
-                    if name in ("key", "series", "variant") or name.startswith("input:"):
-                        continue
-                    v = ds[i]
-                    rec[name] = v.decode() if isinstance(v, bytes) else (v.tolist() if isinstance(v, np.ndarray)
-                                                                          else v.item())
-                records[key] = rec
+            return _records(h5["points"]), []
     except (OSError, KeyError, ValueError) as err:
         raise CaseError(f"{path}: not a readable study file ({err}); move it away or choose another output "
                         f"folder") from None
-    return records, []
+
+
+def read_records(path: Path) -> dict[str, dict]:
+    """Every finished point of a study file, whatever its inputs (for figures and tables)."""
+    import h5py
+
+    try:
+        with h5py.File(path, "r") as h5:
+            return _records(h5["points"])
+    except (OSError, KeyError, ValueError) as err:
+        raise CaseError(f"{path}: not a readable study file ({err})") from None
+
+
+def _records(g) -> dict[str, dict]:
+    keys = [k.decode() for k in g["key"][()]]
+    records: dict[str, dict] = {}
+    for i, key in enumerate(keys):
+        rec = {}
+        for name, ds in g.items():
+            if name in ("key", "series", "variant") or name.startswith("input:"):
+                continue
+            v = ds[i]
+            rec[name] = v.decode() if isinstance(v, bytes) else (v.tolist() if isinstance(v, np.ndarray) else v.item())
+        records[key] = rec
+    return records
 
 
 def _column(values: list) -> tuple[np.ndarray, bool]:

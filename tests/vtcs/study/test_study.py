@@ -190,3 +190,22 @@ def test_points_outside_the_bounds_are_refused_when_the_study_is_loaded(tmp_path
     else:
         with pytest.raises(CaseError, match=message):
             study(tmp_path, text=text)
+
+
+def test_several_study_files_on_one_figure(tmp_path, capsys):
+    from vtcs.cli import main
+    from vtcs.study import StudyResult
+
+    a = run_study(study(tmp_path), tmp_path / "a", executor="serial", progress=False)
+    (tmp_path / "b").mkdir()
+    b = run_study(study(tmp_path / "b", text=STUDY.replace('name = "t"', 'name = "u"').replace(
+        "range_kmh = [5.0, 1500.0]", "range_kmh = [5.0, 1400.0]")), tmp_path / "b", executor="serial", progress=False)
+    opened = StudyResult.open(a.path)
+    assert opened.records == a.records and opened.spec.name == "t"
+    assert np.array_equal(opened.table()["conicity"], a.table()["conicity"], equal_nan=True)
+    fig = tmp_path / "both.png"
+    assert main(["compare", str(a.path), str(b.path), "--metric", "speed", "--against", "conicity", "-o",
+                 str(fig)]) == 0
+    assert fig.stat().st_size > 10_000
+    assert main(["compare", str(a.path), "--metric", "sped", "--against", "conicity"]) == 2
+    assert "--metric 'sped' is not a column of this study; did you mean 'speed'" in capsys.readouterr().err

@@ -6,11 +6,11 @@ from pathlib import Path
 import h5py
 import pytest
 
+from vtcs.cases import load_case as load_bifurcation_case
 from vtcs.cli import main
 from vtcs.errors import CaseError
 from vtcs.stability.brute_force import ATTRACTOR_KINDS
 from vtcs.stability.vehicle_nonlinear import NonSmoothContactError
-from vtcs.cases import load_case as load_bifurcation_case
 from vtcs.stability.vehicle_nonlinear.run_case import bifurcation_inputs
 
 BASE = """
@@ -174,3 +174,34 @@ def test_stored_runs_are_data_keyed_on_file_contents(tmp_path, capsys):
     cap = capsys.readouterr()
     assert "(2 jobs computed)" in cap.out and "the vehicle parameters.toml changed" in cap.err
     assert not marker.exists()
+
+
+@pytest.mark.slow
+def test_a_study_sweeps_the_bifurcation_analysis(tmp_path):
+    """The bifurcation analysis is a registered analysis: a study varies the yaw damper and keeps the
+    nonlinear critical speed of each point, equal to what vtcs bifurcation gives for that case."""
+    from vtcs.study import run_study
+
+    brute = BRUTE.replace("max_time_s = 4.0", "max_time_s = 30.0")      # long enough to reach the attractors
+    text = BASE.format(model="conical") + brute + """
+[study]
+name = "nl"
+analysis = "bifurcation"
+[[study.parameters]]
+name = "yaw_damper.c"
+scale = [0.5, 1.0]
+count = 2
+"""
+    case = load_bifurcation_case(_case(tmp_path, text))
+    res = run_study(case, tmp_path / "study", executor="serial", progress=False)
+    assert not res.failures and len(res.records) == 2
+    by_value = {float(json.loads(k)["values"][0][1]): r["nonlinear_critical_speed"] for k, r in res.records.items()}
+    # the point at the shipped value is the plain case: the same number as vtcs bifurcation's diagram
+    from vtcs.stability.vehicle_nonlinear.run_case import run_bifurcation_case
+
+    plain = load_bifurcation_case(_case(tmp_path, BASE.format(model="conical") + brute))
+    (direct,) = run_bifurcation_case(plain, tmp_path / "direct", executor="serial", progress=False)
+    shipped = plain.build_vehicle().parameters.value("yaw_damper.c")
+    assert by_value[shipped] == direct.diagram.lowest_oscillating()
+    # hunting at 300 km/h (above the 221 km/h Hopf point of this car on conical wheels) with either damper
+    assert by_value[0.5 * shipped] <= by_value[shipped] <= 300 / 3.6 * (1 + 1e-12)   # the grid is km/h x 1/3.6
