@@ -157,16 +157,20 @@ def nominal_value(case, key: str, where: str) -> float:
 
 
 def point_case(case, values):
-    """``case`` with a point's values set: case keys through :meth:`~vtcs.cases.Case.with_values`,
-    vehicle parameters as ``[vehicle] parameters`` overrides (validated against their bounds)."""
+    """``case`` with a point's values set: case keys through :meth:`~vtcs.cases.Case.with_values`
+    (validated as a whole), vehicle parameters as ``[vehicle] parameters`` overrides (checked against
+    their bounds when the vehicle is built, and for every point by :func:`~.points.design_points`)."""
     import dataclasses
 
     case = dataclasses.replace(case, study=None)
     keys = {k: v for k, v in values if swept_kind(case, k) == "case"}
     params = {k: v for k, v in values if swept_kind(case, k) == "vehicle"}
+    if keys:
+        case = case.with_values(keys)
     if params:
-        keys["vehicle.parameters"] = {**case.vehicle.parameters, **params}
-    return case.with_values(keys) if keys else case
+        case = dataclasses.replace(case, vehicle=dataclasses.replace(
+            case.vehicle, parameters={**case.vehicle.parameters, **params}))
+    return case
 
 
 def check_study(case, where: str) -> None:

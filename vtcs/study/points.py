@@ -57,7 +57,7 @@ def design_points(case, where: str = "study") -> list[StudyPoint]:
     """All points of the case's ``[study]`` for this (resolved) variant: each range alone
     (``one_at_a_time``), their Cartesian product (``grid``) or ``samples`` sampled points. Every point
     is checked before any runs: swept keys exist, values lie in their parameters' bounds."""
-    from .analyses import point_case
+    from .analyses import case_vehicle, point_case, swept_kind
 
     study = case.study
     if study.design == "one_at_a_time":
@@ -69,22 +69,17 @@ def design_points(case, where: str = "study") -> list[StudyPoint]:
                   for combo in itertools.product(*axes)]
     else:
         points = [StudyPoint(case.variant, "", vals) for vals in _sampled(case, study, where)]
-    bad = []
+    bad, parameters = [], None
     for p in points:
         try:
             point_case(case, p.values)
-            _check_vehicle_values(case, p.values)
+            params = {k: v for k, v in p.values if swept_kind(case, k) == "vehicle"}
+            if params:
+                parameters = parameters or case_vehicle(case).parameters
+                parameters.with_values(**params)      # names and bounds
         except (ValueError, KeyError) as exc:
             bad.append(str(exc).strip("'\""))
     if bad:
         raise CaseError(f"{where}: {len(bad)} of {len(points)} points cannot run, e.g. {bad[0]}")
     return points
 
-
-def _check_vehicle_values(case, values) -> None:
-    """Vehicle parameter values against the parameters' names and bounds (before any point runs)."""
-    from .analyses import swept_kind, case_vehicle
-
-    params = {k: v for k, v in values if swept_kind(case, k) == "vehicle"}
-    if params:
-        case_vehicle(case).parameters.with_values(**params)
