@@ -108,6 +108,15 @@ class ModalBody:
                                  f"({self.node_labels.size} output nodes)")
         return self.shapes[:, hit[0], :]
 
+    def require_full_mesh(self, what: str) -> None:
+        """Raise :class:`ModalBodyError` (naming ``what``) unless the shapes are stored at every node
+        of the source mesh (a reduction with ``output_nodes="all"``): renders and exports need them."""
+        if self.mesh_points.shape[0] == 0:
+            raise ModalBodyError(f"{what}: the body has no source mesh")
+        if self.node_labels.size != self.mesh_points.shape[0] or not np.allclose(self.node_coords, self.mesh_points):
+            raise ModalBodyError(f"{what}: mode shapes are stored at {self.node_labels.size} of "
+                                 f"{self.mesh_points.shape[0]} mesh nodes; reduce with output_nodes='all'")
+
     def with_mode_names(self, names) -> ModalBody:
         """A copy with names for the deformation modes (or for all modes)."""
         names = tuple(str(n) for n in names)

@@ -19,11 +19,7 @@ _VTK = {"quad4": 9, "tri3": 5, "beam2": 3, "hex8": 12, "tet4": 10}
 def _grid(body: ModalBody):
     import pyvista as pv
 
-    if body.mesh_points.shape[0] == 0:
-        raise ModalBodyError("render: the body has no source mesh")
-    if body.node_labels.size != body.mesh_points.shape[0] or not np.allclose(body.node_coords, body.mesh_points):
-        raise ModalBodyError(f"render: mode shapes are stored at {body.node_labels.size} of "
-                             f"{body.mesh_points.shape[0]} mesh nodes; reduce with output_nodes='all'")
+    body.require_full_mesh("render")
     cells, types = [], []
     for kind, conn in body.mesh_cells.items():
         conn = np.asarray(conn, dtype=np.int64)

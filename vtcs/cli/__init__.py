@@ -21,7 +21,7 @@ import sys
 from .._version import __version__
 
 #: sub-command modules, in the order ``vtcs --help`` lists them
-COMMAND_MODULES = ("info", "check", "run", "stability", "study", "compare", "contact", "modes", "track", "turnout", "bifurcation")
+COMMAND_MODULES = ("info", "check", "run", "stability", "study", "compare", "contact", "modes", "export", "track", "turnout", "bifurcation")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -6,6 +6,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from .options import add_quiet
+
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bifurcation", help="nonlinear hunting: brute force and path-following from a case file")
@@ -16,7 +18,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--executor", default="process", help="where brute-force runs go: process (default), serial, dask")
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: all cores)")
     p.add_argument("--scheduler", default=None, help="Dask scheduler address for --executor dask")
-    p.add_argument("--quiet", action="store_true", help="no progress lines")
+    add_quiet(p)
     p.set_defaults(func=run)
 
 

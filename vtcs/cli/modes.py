@@ -54,6 +54,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     v.add_argument("-o", "--output", help="image file (default: <body>_mode<N>.png/.gif)")
     v.set_defaults(func=run_render)
 
+    x = s.add_parser("export", help="every mode shape of a modal-body file as point data of a .vtu (ParaView)")
+    x.add_argument("body", help="modal-body file (.h5, reduced with output = \"all\")")
+    x.add_argument("-o", "--output", required=True, help=".vtu file to write")
+    x.set_defaults(func=run_export)
+
 
 def _interfaces(path: str) -> tuple[list[int], object]:
     import tomllib
@@ -149,4 +154,14 @@ def run_render(args: argparse.Namespace) -> int:
     render = fem_modes.render_mode_gif if args.gif else fem_modes.render_mode
     render(body, args.mode - 1, out, camera=args.camera)
     print(f"written {out}")
+    return 0
+
+
+def run_export(args: argparse.Namespace) -> int:
+    from fem_modes import ModalBody
+    from fem_modes.export import export_modes
+
+    body = ModalBody.load(args.body)
+    path = export_modes(body, args.output)
+    print(f"wrote {path}: {body.n_modes} mode shapes as point data (open in ParaView; Warp By Vector shows a mode)")
     return 0

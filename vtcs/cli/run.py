@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from .options import add_quiet
+
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("run", help="co-simulate the variants of a run case (one HDF5 file per variant + figures)")
@@ -17,7 +19,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--rerun", action="store_true",
                    help="run every variant again (default: reuse a variant file that is a complete run of the "
                         "same case by the same code)")
-    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_quiet(p)
     p.set_defaults(func=run)
 
 
@@ -25,7 +27,7 @@ def run(args: argparse.Namespace) -> int:
     from ..cosim.runner import run_case_file
 
     out = args.output or Path("results") / args.case.parent.name
-    runs = run_case_file(args.case, out, progress=not args.no_progress, distance_m=args.distance,
+    runs = run_case_file(args.case, out, progress=not args.quiet, distance_m=args.distance,
                          table_cache=args.table_cache, rerun=args.rerun)
     import json
 

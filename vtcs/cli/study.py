@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from .options import add_quiet
+
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("study", help="run the [study] of a case file (resumable; process pool or Dask)")
@@ -21,7 +23,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                        help="set aside a study.h5 of other inputs and run every point again")
     again.add_argument("--extend", action="store_true",
                        help="keep the points of a study.h5 whose case differs only in the design; add the new ones")
-    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_quiet(p)
     p.set_defaults(func=run)
 
 
@@ -45,7 +47,7 @@ def run(args: argparse.Namespace) -> int:
         scheduler = cluster.scheduler_address
     try:
         res = run_study(case, out, executor=executor, workers=args.workers, scheduler=scheduler,
-                        progress=not args.no_progress, restart=args.restart, extend=args.extend)
+                        progress=not args.quiet, restart=args.restart, extend=args.extend)
     finally:
         if cluster is not None:
             cluster.close()
