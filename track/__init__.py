@@ -14,6 +14,7 @@ _LAZY = {
     "SupportArrays": ("track.model", "SupportArrays"),
     "SlabArrays": ("track.model", "SlabArrays"),
     "receptance": ("track.response", "receptance"),
+    "point_receptances": ("track.response", "point_receptances"),
     "static_deflection": ("track.response", "static_deflection"),
     "highest_modes": ("track.response", "highest_modes"),
     "TrackSimulation": ("track.simulation", "TrackSimulation"),

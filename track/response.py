@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
@@ -10,7 +12,7 @@ from . import _kernels
 from .errors import TrackError
 from .model import SlabTrack
 
-__all__ = ["highest_modes", "load_vector", "receptance", "static_deflection"]
+__all__ = ["highest_modes", "load_vector", "point_receptances", "receptance", "static_deflection"]
 
 _DIRECTIONS = {"vertical": 0, "lateral": 1, "roll": 2}
 
@@ -67,17 +69,27 @@ def receptance(track_model: SlabTrack, position: float, frequencies, direction: 
     rail : int
         0 (left) or 1 (right).
     """
+    return point_receptances(track_model, [position], frequencies, direction, rail)[0]
+
+
+def point_receptances(track_model: SlabTrack, positions, frequencies, direction: str = "vertical", rail: int = 0,
+                      progress: Callable[[int], None] | None = None) -> np.ndarray:
+    """Point receptances at several positions, ``(len(positions), len(frequencies))`` complex:
+    one LU factorisation per frequency serves every position (:func:`receptance` for one);
+    ``progress(1)`` is called after each frequency (e.g. a tqdm bar's ``update``)."""
     f = np.atleast_1d(np.asarray(frequencies, dtype=float))
     if np.any(f < 0) or not np.all(np.isfinite(f)):
         raise TrackError("receptance: frequencies must be finite and >= 0 Hz")
-    b = load_vector(track_model, rail, position, direction)
+    loads = np.column_stack([load_vector(track_model, rail, s, direction) for s in positions]).astype(complex)
     m, k, c = track_model.matrices
     mm = sp.diags(m)
-    out = np.empty(len(f), dtype=complex)
+    out = np.empty((loads.shape[1], len(f)), dtype=complex)
     for i, fi in enumerate(f):
         w = 2.0 * np.pi * fi
-        a = (k - w**2 * mm + 1j * w * c).tocsc()
-        out[i] = b @ spla.splu(a).solve(b.astype(complex))
+        x = spla.splu((k - w**2 * mm + 1j * w * c).tocsc()).solve(loads)
+        out[:, i] = np.einsum("nj,nj->j", loads.real, x)
+        if progress is not None:
+            progress(1)
     return out
 
 

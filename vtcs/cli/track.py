@@ -13,6 +13,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from .options import add_quiet
+
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("track", help="track irregularity samples and receptance plots")
@@ -38,6 +40,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     rec.add_argument("--fmax", type=float, default=2500.0, help="highest frequency [Hz]")
     rec.add_argument("--points", type=int, default=300, help="number of frequencies (log-spaced)")
     rec.add_argument("--slabs", type=int, default=8, help="slab periods in the model (default 8)")
+    add_quiet(rec)
     rec.set_defaults(func=run_receptance)
 
 
@@ -62,7 +65,9 @@ def run_irregularity(args: argparse.Namespace) -> int:
 def run_receptance(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from track import SlabTrack, receptance
+    from tqdm import tqdm
+
+    from track import SlabTrack, point_receptances
     from track.analytic import pinned_pinned_frequency
 
     if not 0 < args.fmin < args.fmax or args.points < 2:
@@ -71,8 +76,10 @@ def run_receptance(args: argparse.Namespace) -> int:
     model = SlabTrack.from_toml(args.case, n_slabs=args.slabs)
     f = np.geomspace(args.fmin, args.fmax, args.points)
     s_fast = model.fastener_positions()[model.n_fasteners // 2]
-    curves = {"at fastener": receptance(model, s_fast, f, args.direction),
-              "mid-span": receptance(model, s_fast + 0.5 * model.spacing, f, args.direction)}
+    with tqdm(total=f.size, desc="receptance", unit="freq", disable=args.quiet) as bar:
+        at_fastener, mid_span = point_receptances(model, [s_fast, s_fast + 0.5 * model.spacing], f, args.direction,
+                                                  progress=bar.update)
+    curves = {"at fastener": at_fastener, "mid-span": mid_span}
     p = model.p
     f_pp = pinned_pinned_frequency(p("rail.E"), p("rail.G"), p("rail.shear_coefficient"), p("rail.A"),
                                    p("rail.I_y"), p("rail.rho"), model.spacing)

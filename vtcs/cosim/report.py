@@ -40,7 +40,9 @@ def variant_summary(run) -> dict:
            "real_time_factor": float(res.attrs.get("real_time_factor", np.nan))}
     seg = min(10.0, 0.5 * keep.sum() / fs)
     bog = res[BOGIE][keep]
-    out["bogie_hunting_frequency_hz"] = welch_psd(bog, fs, segment_s=seg).peak((2.0, 15.0))[0]
+    psd = welch_psd(bog, fs, segment_s=seg)
+    out["psd_resolution_hz"] = psd.resolution       # the peaks below are rounded to it
+    out["bogie_hunting_frequency_hz"] = psd.main_frequency((2.0, 15.0))
     h = hunting_criterion(bog, fs)
     out["bogie_lateral_peak_filtered"] = float(h.peak)
     out["hunting_criterion_triggered"] = bool(h.triggered)
@@ -50,7 +52,7 @@ def variant_summary(run) -> dict:
             continue
         a = res[name][keep]
         out[f"floor_rms_{key}"] = rms(bandpass(a, fs, RMS_BAND))
-        out[f"floor_psd_peak_{key}_hz"] = welch_psd(a, fs, segment_s=seg).peak((4.0, 15.0))[0]
+        out[f"floor_psd_peak_{key}_hz"] = welch_psd(a, fs, segment_s=seg).main_frequency((4.0, 15.0))
         if a.size / fs >= 5.0:     # Sperling needs whole 5 s windows (GB/T 5599)
             out[f"sperling_{key}"] = float(sperling_index(a, fs, key).index)
         else:                      # said, not dropped without a word

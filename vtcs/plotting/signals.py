@@ -38,13 +38,14 @@ def time_history_figure(times: np.ndarray | Mapping[str, np.ndarray], channels: 
 def psd_comparison_figure(spectra: Mapping[str, object], path=None, band: tuple[float, float] | None = None,
                           title: str | None = None):
     """PSDs (name -> :class:`vtcs.signals.Spectrum`) on one axis, logarithmic density; each
-    legend entry names the peak frequency [Hz] within ``band`` (whole range if None)."""
+    legend entry names the peak frequency within ``band`` (whole range if None) to the PSD's
+    resolution, which it states."""
     fig, ax = new_figure(figsize=(8, 4.5))
     for name, spectrum in spectra.items():
         f, p = spectrum.frequencies, spectrum.density
         keep = slice(None) if band is None else (f >= band[0]) & (f <= band[1])
-        peak = spectrum.peak(band)[0]
-        ax.semilogy(f[keep], p[keep], lw=1.0, label=f"{name} (peak {peak:.2f} Hz)")
+        ax.semilogy(f[keep], p[keep], lw=1.0, label=f"{name} (peak {spectrum.main_frequency(band):g} Hz, "
+                                                    f"resolution {spectrum.resolution:.2g} Hz)")
     unit = next(iter(spectra.values())).unit if spectra else "unit"
     ax.set_xlabel("frequency [Hz]")
     ax.set_ylabel(f"PSD [({unit})$^2$/Hz]")
@@ -61,7 +62,7 @@ def cwt_map_figure(tf_map, path=None, title: str | None = None, max_points: int 
     step = max(1, len(tf_map.times) // max_points)
     times, magnitude = tf_map.times[::step], tf_map.magnitude[::step]
     fig, ax = new_figure(figsize=(9, 4.5))
-    mesh = ax.pcolormesh(times, tf_map.frequencies, magnitude.T, shading="nearest", cmap="jet")
+    mesh = ax.pcolormesh(times, tf_map.frequencies, magnitude.T, shading="nearest", cmap="viridis")
     if tf_map.method == "cwt":
         ax.set_yscale("log")
     fig.colorbar(mesh, ax=ax, label=f"|{'W' if tf_map.method == 'cwt' else 'STFT'}| [{tf_map.unit}]")

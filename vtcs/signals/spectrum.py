@@ -36,6 +36,19 @@ class Spectrum:
     fs: float
     segment_s: float
 
+    @property
+    def resolution(self) -> float:
+        """Frequency resolution [Hz]: ``1 / segment_s``."""
+        return 1.0 / self.segment_s
+
+    def main_frequency(self, band: tuple[float, float] | None = None) -> float:
+        """The peak frequency [Hz] in ``band`` to the resolution it is known to: the interpolated
+        peak rounded to a multiple of :attr:`resolution`, with the decimals of the resolution
+        (a 10 s segment: 8.7 Hz, not 8.6947 Hz)."""
+        res = self.resolution
+        decimals = max(0, int(-np.floor(np.log10(res))))
+        return float(round(round(self.peak(band)[0] / res) * res, decimals))
+
     def peak(self, band: tuple[float, float] | None = None) -> tuple[float, float]:
         """Frequency [Hz] and density [unit^2/Hz] of the highest PSD line in ``band``
         (whole range if ``None``), refined by parabolic interpolation."""

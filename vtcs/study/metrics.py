@@ -132,11 +132,11 @@ def _spectrum(result, case, spec, name: str):
     return welch_psd(x, fs, segment_s=seg, name=name)
 
 
-@register_metric("psd_peak", "Hz", "main frequency: the PSD peak inside band_hz (Welch, segment_s option)",
-                 band="required", options=("segment_s",))
+@register_metric("psd_peak", "Hz", "main frequency: the PSD peak inside band_hz to the Welch resolution (segment_s "
+                 "option, default min(10 s, half the record))", band="required", options=("segment_s",))
 def _psd_peak(result, case, spec) -> float:
     name = _channels(result, spec.channel)[0]
-    return _spectrum(result, case, spec, name).peak(tuple(spec.band_hz))[0]
+    return _spectrum(result, case, spec, name).main_frequency(tuple(spec.band_hz))
 
 
 @register_metric("energy_concentration", "1", "paper 001 eq. 5: share of f*PSD within the main frequency "

@@ -30,7 +30,7 @@ def test_time_history_and_psd_figures(tmp_path):
     not_blank(tmp_path / "psd.png")
     ax = fig.axes[0]
     assert ax.get_yscale() == "log" and len(ax.lines) == 2
-    assert "peak 7.70 Hz" in ax.get_legend().get_texts()[0].get_text()
+    assert "peak 7.7 Hz, resolution 0.1 Hz" in ax.get_legend().get_texts()[0].get_text()   # to the resolution
 
 
 def test_cwt_map_and_sperling_figures(tmp_path):

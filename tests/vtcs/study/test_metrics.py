@@ -88,3 +88,15 @@ def test_a_users_metric_is_one_function_and_one_registration():
             METRICS["crest_factor"].check(MetricSpec("c", "crest_factor", "x", band_hz=[1.0, 2.0]), "m")
     finally:
         METRICS.pop("crest_factor")
+
+
+def test_peaks_are_reported_to_the_resolution():
+    """A 2.06 Hz sine over 19 s with 10 s Welch segments: resolution 0.1 Hz, main frequency 2.1 Hz
+    (the interpolated peak rounded to a multiple of the resolution; issue 16: not 2.0593 Hz)."""
+    from vtcs.signals import welch_psd
+
+    s = welch_psd(np.sin(2 * np.pi * 2.06 * T), FS, segment_s=10.0)
+    assert s.resolution == pytest.approx(0.1)
+    assert s.main_frequency((0.5, 10.0)) == 2.1 and abs(s.peak((0.5, 10.0))[0] - 2.06) < 0.05
+    short = welch_psd(np.sin(2 * np.pi * 2.06 * T[:2000]), FS, segment_s=1.6)
+    assert short.main_frequency((0.5, 10.0)) == 1.9     # 3 x 0.625 Hz, with the one decimal 0.625 Hz allows

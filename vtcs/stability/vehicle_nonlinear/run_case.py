@@ -199,11 +199,15 @@ def _brute_force(case, model, folder: Path, executor: str, workers, scheduler, p
     settings = attractor_settings(model, period_guess=bf.period_guess_s, max_time=bf.max_time_s,
                                   integrator=bf.integrator)
     fn = functools.partial(_run_job, model, settings, speeds, bf.wavelength_m)
-    for k, (job, res) in enumerate(EXECUTORS[executor](fn, todo, workers, scheduler), 1):
-        done[job] = res
-        _store_job(folder / f"{_job_name(job)}.json", inputs, job, res)
-        if progress:
-            print(f"  {case.variant}: {k}/{len(todo)} jobs ({_job_name(job)})", flush=True)
+    from tqdm import tqdm
+
+    with tqdm(total=len(jobs), initial=len(jobs) - len(todo), desc=f"{case.variant}: brute force", unit="job",
+              disable=not progress or not todo) as bar:
+        for job, res in EXECUTORS[executor](fn, todo, workers, scheduler):
+            done[job] = res
+            _store_job(folder / f"{_job_name(job)}.json", inputs, job, res)
+            bar.set_postfix_str(_job_name(job))
+            bar.update()
     series = [AttractorSeries(f"sweep {s} from {a * 1e3:g} mm", done[(s, a, None)], "carried state")
               for s, a, _ in jobs if _ is None]
     for a in amplitudes:
