@@ -27,14 +27,16 @@ ROUTE_SLOTS = 4
 
 @dataclass(frozen=True)
 class VariantRun:
-    """A finished variant: its case, result, the equivalent conicity of its profiles and how its file
-    came to be: ``"written"``, ``"resumed"`` (continued from a checkpoint) or ``"reused"``."""
+    """A finished variant: its case, result, the equivalent conicity of its profiles, how its file
+    came to be (``"written"``, ``"resumed"`` from a checkpoint, or ``"reused"``) and the wall time
+    [s] this command spent on it."""
 
     case: Case
     result: object
     conicity_3mm: float
     path: Path
     origin: str = "written"
+    wall_s: float = 0.0
 
 
 def _vehicle(case: Case, out_dir: Path):
@@ -203,6 +205,7 @@ def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
     cases = run_variants(path)
     runs = []
     for case in cases:
+        t_variant = time.perf_counter()
         if distance_m is not None:
             from dataclasses import replace
 
@@ -217,7 +220,8 @@ def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
             if progress:
                 print(f"{case.variant}: {target} is a complete run of this case; reused (--rerun runs it again)",
                       file=sys.stderr)
-            runs.append(VariantRun(case, done, float(done.attrs["equivalent_conicity_3mm"]), target, "reused"))
+            runs.append(VariantRun(case, done, float(done.attrs["equivalent_conicity_3mm"]), target, "reused",
+                                   time.perf_counter() - t_variant))
             continue
         t_build = time.perf_counter()
         if progress:
@@ -249,7 +253,8 @@ def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
         res = sim.run(case.run.distance_m, path=target, output_dt=1.0 / case.run.output_rate_hz,
                       case_toml=case.to_toml(), attrs=attrs, progress=progress, resume=resume,
                       inputs_digest=inputs.digest, write_seconds=case.run.buffer_s)
-        runs.append(VariantRun(case, res, conicity, target, "written" if resume is None else "resumed"))
+        runs.append(VariantRun(case, res, conicity, target, "written" if resume is None else "resumed",
+                               time.perf_counter() - t_variant))
     if cases[0].route is not None and cases[0].route.turnouts:
         from .passage_report import passage_report
 
@@ -263,4 +268,7 @@ def run_case_file(path: str | Path, out_dir: str | Path, progress: bool = True,
     summary["units"] = summary_units(summary)
     with atomic_output(out_dir / "summary.json") as tmp:
         tmp.write_text(json.dumps(summary, indent=2))
+    from .runs_store import write_runs_store
+
+    write_runs_store(runs, summary, out_dir / "runs.h5", load_case(path))
     return runs

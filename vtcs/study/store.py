@@ -97,8 +97,8 @@ def _records(g) -> dict[str, dict]:
 def _column(values: list) -> tuple[np.ndarray, bool]:
     """One dataset of a record field over all points: ``(data, is_text)``; arrays padded with NaN."""
     present = [v for v in values if v is not None]
-    if present and all(isinstance(v, str) for v in present):
-        return np.array(["" if v is None else v for v in values], dtype=str), True
+    if any(isinstance(v, str) for v in present):       # text, or numbers mixed with a reason (kept as text)
+        return np.array(["" if v is None else str(v) for v in values], dtype=str), True
     if any(isinstance(v, (list, tuple, np.ndarray)) for v in present):
         width = max(len(v) for v in present)
         rows = [np.full(width, np.nan) if v is None else np.pad(np.asarray(v, float), (0, width - len(v)),

@@ -2,6 +2,7 @@
 reused; a changed case, an unfinished file or ``--rerun`` runs it again."""
 
 import h5py
+import numpy as np
 import pytest
 
 from vtcs.cosim.runner import run_case_file
@@ -32,6 +33,12 @@ def test_complete_variants_are_reused_and_changed_or_unfinished_ones_rerun(tmp_p
     assert {r.case.variant: h5py.File(r.path, "r").attrs["created"] for r in again} == stamp
     assert [r.conicity_3mm for r in again] == [r.conicity_3mm for r in first]
     assert (out / "summary.json").is_file()
+    from vtcs.study import StudyResult
+
+    table = StudyResult.open(out / "runs.h5").table()      # the variants in the study layer's store
+    assert sorted(table["variant"]) == ["standard", "worn"] and set(table["origin"]) == {"reused"}
+    assert set(table["status"]) == {"complete"} and np.all(table["wall_s"] > 0)
+    assert sorted(table["equivalent_conicity_3mm"]) == sorted(r.conicity_3mm for r in first)
     import json
 
     summary = json.loads((out / "summary.json").read_text())        # issue 16: units for every number

@@ -1,6 +1,6 @@
 """Running the ``[bifurcation]`` of a case (:mod:`vtcs.cases`): per yaw-damper variant the brute-force runs in
 parallel through the study executors (resumable: every finished run is kept in the output
-folder), path-following, the diagram in HDF5 and a figure in the style of paper 003.
+folder's runs store, ``runs/VARIANT.h5``), path-following, the diagram in HDF5 and a figure in the style of paper 003.
 
 Brute-force jobs per variant: one independent run per speed and amplitude (span, then ideal
 track, :func:`.disturbance.attractor_after_span`), and the sweeps ``down`` (from the largest
@@ -132,56 +132,59 @@ def _job_name(job) -> str:
     return f"{kind}_{a * 1e3:g}mm" + ("" if v is None else f"_{v / KMH:.6g}kmh")
 
 
-#: format tag of a brute-force job file
-JOB_FORMAT = "vtcs-bifurcation-job-1"
+def _job_key(variant: str, job) -> str:
+    """A job's key in the runs store, in the study layer's form (variant, series, values)."""
+    kind, amplitude, speed = job
+    values = [["amplitude_m", repr(float(amplitude))]] + ([] if speed is None else [["speed_ms", repr(float(speed))]])
+    return json.dumps({"variant": variant, "series": kind, "values": values})
 
 
-def _store_job(path: Path, inputs, job, attractors) -> None:
-    """One finished job as JSON (data only: a file received from someone else cannot run code)."""
-    blob = {"format": JOB_FORMAT, "inputs": inputs.digest, "job": _job_name(job),
-            "attractors": [a.to_dict() for a in attractors]}
-    atomic_write(path, lambda tmp: tmp.write_text(json.dumps(blob)))
-
-
-def _stored_jobs(folder: Path, inputs, jobs, variant: str, progress: bool) -> dict:
-    """Finished jobs in ``folder`` computed from ``inputs`` (a Fingerprint). A folder of other inputs
-    is moved aside whole (``<folder>.stale-<time>``; nothing is deleted) and the log says why; a job
-    file that is damaged, of another format or of other inputs is computed again."""
+def _stored_jobs(store: Path, inputs, jobs, variant: str, progress: bool) -> tuple[dict, dict, object]:
+    """``(records, jobs, journal)``: the finished jobs of the runs store ``store`` (``runs/VARIANT.h5``
+    and its journal: the study layer's result store, :mod:`vtcs.study.store`) computed from
+    ``inputs`` (a Fingerprint), as store records and as attractors, and the journal to append to. A store of other inputs, or one that cannot be read, is set aside
+    (``VARIANT.stale-<time>.h5``; nothing is deleted) and the log says why; a record that does not
+    parse is computed again."""
+    from ...errors import CaseError
+    from ...study.store import Journal, read_points
     from ..brute_force import Attractor
 
-    tag = folder / "inputs.json"
-    if folder.is_dir() and any(folder.iterdir()):
-        from ...results.fingerprint import Fingerprint
-
-        stored = Fingerprint.from_json(tag.read_text()) if tag.is_file() else None
-        changes = inputs.changes(stored)
-        if changes:
-            kept = set_aside(folder)
-            print(f"  {variant}: stored runs in {folder} not reused ({'; '.join(changes)}); moved to {kept.name}",
-                  file=sys.stderr, flush=True)
-    folder.mkdir(parents=True, exist_ok=True)
-    atomic_write(tag, lambda tmp: tmp.write_text(inputs.to_json()))
+    try:
+        records, changes = read_points(store, inputs)
+    except CaseError as err:
+        records, changes = {}, [f"it cannot be read ({err})"]
+    if changes and store.exists():
+        kept = set_aside(store)
+        print(f"  {variant}: stored runs {store} not reused ({'; '.join(changes)}); moved to {kept.name}",
+              file=sys.stderr, flush=True)
+    store.parent.mkdir(parents=True, exist_ok=True)
+    journal = Journal(store, inputs)
+    records.update(journal.read())
     done, rejected = {}, []
     for job in jobs:
-        f = folder / f"{_job_name(job)}.json"
-        if not f.is_file():
+        rec = records.get(_job_key(variant, job))
+        if rec is None:
             continue
         try:
-            blob = json.loads(f.read_text())
-            if not (isinstance(blob, dict) and blob.get("format") == JOB_FORMAT and blob.get("inputs") == inputs.digest
-                    and blob.get("job") == _job_name(job) and isinstance(blob.get("attractors"), list)):
-                raise StabilityError("another format, job or inputs")
-            done[job] = [Attractor.from_dict(a, f"{f}: attractors[{i}]") for i, a in enumerate(blob["attractors"])]
-        except (OSError, UnicodeDecodeError, ValueError) as err:    # JSON and StabilityError are ValueErrors
-            rejected.append(f"{f.name} ({err})")
+            attractors = json.loads(rec["attractors"])
+            done[job] = [Attractor.from_dict(d, f"{store}: {_job_name(job)}[{i}]") for i, d in enumerate(attractors)]
+        except (KeyError, TypeError, ValueError) as err:      # JSON and StabilityError are ValueErrors
+            rejected.append(f"{_job_name(job)} ({err})")
     if rejected and progress:
         print(f"  {variant}: {len(rejected)} stored run(s) computed again: {'; '.join(rejected)}", file=sys.stderr,
               flush=True)
-    return done
+    return {_job_key(variant, j): records[_job_key(variant, j)] for j in done}, done, journal
 
 
-def _brute_force(case, model, folder: Path, executor: str, workers, scheduler, progress):
-    """All brute-force jobs of a variant, reusing runs stored in ``folder``; returns series and count."""
+def _write_jobs(store: Path, records: dict, inputs, toml: str) -> None:
+    from ...study.store import write_points
+
+    write_points(store, records, toml, inputs, inputs, "bifurcation_jobs",
+                 {"attractors": ("", "the job's attractors, JSON (vtcs.stability.brute_force.Attractor.to_dict)")})
+
+
+def _brute_force(case, model, store: Path, executor: str, workers, scheduler, progress):
+    """All brute-force jobs of a variant, reusing runs stored in ``store``; returns series and count."""
     from ...study.executors import EXECUTORS
     from ..brute_force import AttractorSeries
     from .analysis import attractor_settings
@@ -194,20 +197,28 @@ def _brute_force(case, model, folder: Path, executor: str, workers, scheduler, p
     if "independent" in bf.sweeps:
         jobs += [("independent", a, v) for a in amplitudes for v in speeds]
     inputs = bifurcation_inputs(case)
-    done = _stored_jobs(folder, inputs, jobs, case.variant, progress)
+    records, done, journal = _stored_jobs(store, inputs, jobs, case.variant, progress)
     todo = [j for j in jobs if j not in done]
     settings = attractor_settings(model, period_guess=bf.period_guess_s, max_time=bf.max_time_s,
                                   integrator=bf.integrator)
     fn = functools.partial(_run_job, model, settings, speeds, bf.wavelength_m)
     from tqdm import tqdm
 
-    with tqdm(total=len(jobs), initial=len(jobs) - len(todo), desc=f"{case.variant}: brute force", unit="job",
-              disable=not progress or not todo) as bar:
-        for job, res in EXECUTORS[executor](fn, todo, workers, scheduler):
-            done[job] = res
-            _store_job(folder / f"{_job_name(job)}.json", inputs, job, res)
-            bar.set_postfix_str(_job_name(job))
-            bar.update()
+    toml = case.to_toml()
+    try:
+        with tqdm(total=len(jobs), initial=len(jobs) - len(todo), desc=f"{case.variant}: brute force", unit="job",
+                  disable=not progress or not todo) as bar:
+            for job, res in EXECUTORS[executor](fn, todo, workers, scheduler):
+                done[job] = res
+                rec = {"status": "ok", "error": "", "attractors": json.dumps([a.to_dict() for a in res])}
+                records[_job_key(case.variant, job)] = rec
+                journal.append(_job_key(case.variant, job), rec)
+                bar.set_postfix_str(_job_name(job))
+                bar.update()
+    finally:
+        if todo or journal.path.exists():
+            _write_jobs(store, records, inputs, toml)
+            journal.clear()
     series = [AttractorSeries(f"sweep {s} from {a * 1e3:g} mm", done[(s, a, None)], "carried state")
               for s, a, _ in jobs if _ is None]
     for a in amplitudes:
@@ -272,9 +283,9 @@ def run_bifurcation_case(case, out_dir, executor: str = "process", workers: int 
                          progress: bool = True) -> list[VariantResult]:
     """Run every variant of ``case`` (a :class:`~vtcs.cases.Case` with ``[bifurcation]``) into
     ``out_dir``: ``VARIANT.h5`` (kind ``bifurcation``), ``VARIANT.png`` (paper-003 style),
-    ``VARIANT.json`` (numbers, timings); brute-force runs are kept in ``out_dir/runs/VARIANT`` (one
-    JSON file per job) and reused when the command is repeated with the same inputs (resume;
-    :func:`bifurcation_inputs`)."""
+    ``VARIANT.json`` (numbers, timings); brute-force runs are kept in ``out_dir/runs/VARIANT.h5``
+    (the study layer's result store: one row per job, each journaled as it finishes) and reused when
+    the command is repeated with the same inputs (resume; :func:`bifurcation_inputs`)."""
     from ...study.executors import EXECUTORS
     from ..brute_force import BifurcationDiagram
     from .figures import paper003_figure
@@ -297,7 +308,7 @@ def run_bifurcation_case(case, out_dir, executor: str = "process", workers: int 
         t = time.perf_counter()
         bif = variant.bifurcation
         series, computed = ([], 0) if bif.brute_force is None else _brute_force(
-            variant, model, out / "runs" / variant.variant, executor, workers, scheduler, progress)
+            variant, model, out / "runs" / f"{variant.variant}.h5", executor, workers, scheduler, progress)
         summary["brute_force_s"] = time.perf_counter() - t
         summary["brute_force_runs_computed"] = computed
         summary["brute_force"] = {s.name: [(a.parameter / KMH, a.kind, float(np.max(a.amplitude)) * 1e3)

@@ -4,6 +4,7 @@ import json
 from pathlib import Path
 
 import h5py
+import numpy as np
 import pytest
 
 from vtcs.cases import load_case as load_bifurcation_case
@@ -127,7 +128,8 @@ def test_tiny_case_runs_writes_hdf5_and_resumes(tmp_path, capsys):
     assert main(["bifurcation", str(case), "-o", str(out), "--executor", "serial", "--quiet"]) == 0
     out_err = capsys.readouterr()
     assert "not reused (the case settings changed)" in out_err.err and "(3 jobs computed)" in out_err.out
-    assert len(list((out / "runs").glob("linear.stale-*/*.json"))) == 3     # kept aside: 2 jobs + inputs
+    stale = list((out / "runs").glob("linear.stale-*.h5"))                  # kept aside, not mixed in
+    assert len(stale) == 1 and len(h5py.File(stale[0])["points/key"]) == 2
 
 
 class _Marker:
@@ -152,21 +154,32 @@ def test_stored_runs_are_data_keyed_on_file_contents(tmp_path, capsys):
     shutil.copytree(vehicle_folder("railhunt17"), tmp_path / "car")
     case = _case(tmp_path, BASE.format(model="conical").replace('"railhunt17"', f'"{tmp_path / "car"}"') + BRUTE)
     out = tmp_path / "out"
-    runs = out / "runs" / "linear"
+    runs = out / "runs"
     runs.mkdir(parents=True)
     marker = tmp_path / "code_ran"
-    for name in ("independent_8mm_200kmh.pkl", "independent_8mm_200kmh.json"):
+    for name in ("linear.h5", "linear.h5.journal", "linear.pkl"):       # pickles where the store goes
         (runs / name).write_bytes(pickle.dumps(_Marker(marker)))
     assert main(["bifurcation", str(case), "-o", str(out), "--executor", "serial", "--quiet"]) == 0
     assert "(2 jobs computed)" in capsys.readouterr().out and not marker.exists()
-    stored = json.loads((runs / "independent_8mm_200kmh.json").read_text())
-    assert stored["format"] == "vtcs-bifurcation-job-1" and stored["attractors"][0]["kind"] in ATTRACTOR_KINDS
-    assert list((out / "runs").glob("linear.stale-*/independent_8mm_200kmh.pkl"))   # moved aside, not loaded
+    with h5py.File(runs / "linear.h5") as h5:              # data: a row per job, attractors as JSON text
+        kinds = [json.loads(a)[0]["kind"] for a in h5["points/attractors"].asstr()[()]]
+        assert h5["points/key"].shape == (2,) and all(k in ATTRACTOR_KINDS for k in kinds)
+    assert list(runs.glob("linear.stale-*.h5"))            # the planted file moved aside, not loaded
 
-    (runs / "independent_8mm_300kmh.json").write_text('{"format": "vtcs-bifurcation-job-1", "attr')  # torn file
+    from vtcs.study.store import read_records
+
+    records = read_records(runs / "linear.h5")
+    key = max(records, key=lambda k: float(json.loads(k)["values"][1][1]))      # the 300 km/h run
+    # a damaged record (attractors not JSON) is computed again, the other one reused
+    with h5py.File(runs / "linear.h5", "a") as h5:
+        keys = list(h5["points/key"].asstr()[()])
+        data = h5["points/attractors"].asstr()[()].tolist()
+        data[keys.index(key)] = '[{"kind": "periodic", "attr'
+        del h5["points/attractors"]
+        h5["points"].create_dataset("attractors", data=np.array(data, dtype=h5py.string_dtype()))
     assert main(["bifurcation", str(case), "-o", str(out), "--executor", "serial"]) == 0
     cap = capsys.readouterr()
-    assert "(1 jobs computed)" in cap.out and "1 stored run(s) computed again: independent_8mm_300kmh.json" in cap.err
+    assert "(1 jobs computed)" in cap.out and "1 stored run(s) computed again: independent_8mm_300kmh" in cap.err
 
     params = tmp_path / "car" / "parameters.toml"
     params.write_text(params.read_text() + "\n")   # any edit of a file read is another input
