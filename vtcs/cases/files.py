@@ -8,7 +8,7 @@ from pathlib import Path
 
 from ..errors import CaseError
 
-__all__ = ["moved_keys", "parse_toml", "read_toml"]
+__all__ = ["moved_keys", "parse_toml", "read_toml", "refuse_moved_keys"]
 
 
 def read_toml(path: str | Path) -> dict:
