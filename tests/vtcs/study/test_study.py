@@ -209,3 +209,31 @@ def test_several_study_files_on_one_figure(tmp_path, capsys):
     assert fig.stat().st_size > 10_000
     assert main(["compare", str(a.path), "--metric", "sped", "--against", "conicity"]) == 2
     assert "--metric 'sped' is not a column of this study; did you mean 'speed'" in capsys.readouterr().err
+
+
+def test_variants_are_crossed_with_the_design(tmp_path):
+    text = STUDY + '\n[[variants]]\nname = "soft"\nvehicle = { parameters = { k_y = 4.0e5 } }\n' \
+                   '\n[[variants]]\nname = "stiff"\nvehicle = { parameters = { k_y = 2.0e6 } }\n'
+    case = study(tmp_path, text=text)
+    pts = points(case)
+    assert len(pts) == 2 * 6 and {p.variant for p in pts} == {"soft", "stiff"}
+    res = run_study(case, tmp_path / "out", executor="serial", progress=False)
+    table = res.table()
+    assert sorted(set(table["variant"])) == ["soft", "stiff"]
+    soft = res.curve("conicity", variant="soft")[1]
+    stiff = res.curve("conicity", variant="stiff")[1]
+    assert not np.array_equal(soft, stiff)        # the variant's override reached its points
+
+
+def test_extend_keeps_the_points_of_a_study_that_differs_only_in_its_design(tmp_path):
+    first = run_study(study(tmp_path), tmp_path / "out", executor="serial", progress=False)
+    more = study(tmp_path, text=STUDY.replace("count = 3", "count = 5"))      # 0.05..0.3 in 5: 3 new values
+    with pytest.raises(CaseError, match=r"--extend keeps its points"):
+        run_study(more, tmp_path / "out", executor="serial", progress=False)
+    extended = run_study(more, tmp_path / "out", executor="serial", progress=False, extend=True)
+    assert len(extended.records) == 5 + 3 + len(first.records) - 6 and extended.computed == 2
+    for key, rec in first.records.items():
+        assert extended.records[key] == rec               # kept as computed
+    other = study(tmp_path, text=STUDY.replace("count = 3", "count = 5").replace("tol_kmh = 0.01", "tol_kmh = 0.1"))
+    with pytest.raises(CaseError, match=r"--extend needs the same case apart from the design"):
+        run_study(other, tmp_path / "out", executor="serial", progress=False, extend=True)

@@ -185,3 +185,20 @@ def test_sampled_designs_are_seeded_and_inside_the_bounds(tmp_path):
     assert sorted(np.floor((c - 150e3) / (300e3 / 6)).astype(int)) == list(range(6))   # 0.5-1.5 x 300 kN s/m
     mc = text.replace('"latin_hypercube"', '"monte_carlo"')
     assert design_points(_case(tmp_path, mc).variants_resolved()[0]) != a
+
+
+@pytest.mark.slow
+def test_kept_histories_are_the_runs_result_files(tmp_path):
+    from vtcs.cosim.result import load_result
+
+    text = CASE.replace('values = [200.0, 250.0, 300.0, 350.0, 400.0]', 'values = [300.0]').replace(
+        'analysis = "run"', 'analysis = "run"\nkeep_histories = true')
+    res = run_study(_case(tmp_path, text), tmp_path / "out", executor="serial", progress=False)
+    files = sorted((tmp_path / "out" / "histories").glob("point-*.h5"))
+    assert len(files) == 2 and not res.failures
+    for f in files:
+        run = load_result(f)
+        keep = run.time >= 10.0 / (300 / 3.6)
+        ay = np.asarray(run["carbody/floor_mid/acc_y"])[keep]
+        assert run.status == "complete"
+        assert float(np.sqrt(np.mean(ay * ay))) in {r["floor_ay_rms"] for r in res.records.values()}
