@@ -21,9 +21,9 @@ def _nominal(result, series: str) -> float:
 
 def _axis(result, metric: str) -> tuple[float, str]:
     """Scale and label of a metric's axis (SBP speeds in km/h at this edge)."""
-    from ..study.runner import _units
+    from ..study.runner import output_units
 
-    unit, description = _units(result.case).get(metric, ("", ""))
+    unit, description = output_units(result.case).get(metric, ("", ""))
     if unit == "m/s":
         return 3.6, f"{description or metric} [km/h]"
     return 1.0, f"{metric} [{unit or '-'}]"

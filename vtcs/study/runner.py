@@ -21,7 +21,7 @@ from .executors import EXECUTORS
 from .points import design_points
 from .store import Journal, read_points, study_fingerprint, write_points
 
-__all__ = ["StudyResult", "run", "run_study"]
+__all__ = ["StudyResult", "output_units", "run", "run_study"]
 
 
 @dataclass(frozen=True)
@@ -74,7 +74,7 @@ class StudyResult:
         """Inputs and outputs of every point as a dict of arrays (one row per point): ``variant``,
         ``series``, each swept key, ``status``, ``error`` and every output or metric (NaN where a
         point has none)."""
-        from .store import _column
+        from .store import column
 
         keys = list(self.records)
         meta = [json.loads(k) for k in keys]
@@ -86,7 +86,7 @@ class StudyResult:
         for r in self.records.values():
             fields += [f for f in r if f not in fields]
         for name in fields:
-            out[name] = _column([self.records[k].get(name) for k in keys])[0]
+            out[name] = column([self.records[k].get(name) for k in keys])[0]
         return out
 
     def curve(self, series: str, metric: str = "", variant: str | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -131,7 +131,8 @@ class StudyResult:
         return study_figures(self, Path(out_dir))
 
 
-def _units(case) -> dict[str, tuple[str, str]]:
+def output_units(case) -> dict[str, tuple[str, str]]:
+    """``name -> (unit, description)`` of every output and metric a study of ``case`` stores."""
     from .metrics import METRICS, metric_unit
 
     units = dict(ANALYSES[case.study.analysis].outputs)
@@ -204,7 +205,7 @@ def run_study(case, out_dir: str | Path, executor: str = "process", workers: int
     journal = Journal(path, point_inputs)
     records.update(journal.read())      # points finished after the last rewrite of study.h5
     todo = [t for t in tasks if t.key not in records]
-    toml, units = case.to_toml(), _units(case)
+    toml, units = case.to_toml(), output_units(case)
     last = time.monotonic()
     bar = _progress(case.study.name, len(tasks), len(tasks) - len(todo)) if progress and todo else None
     status = Counter(r["status"] for r in records.values())

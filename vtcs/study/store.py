@@ -22,7 +22,7 @@ import numpy as np
 
 from ..errors import CaseError
 
-__all__ = ["Journal", "read_points", "read_records", "study_fingerprint", "write_points"]
+__all__ = ["Journal", "column", "read_points", "read_records", "study_fingerprint", "write_points"]
 
 
 def study_fingerprint(case, out_dir: Path, design: bool = True):
@@ -94,7 +94,7 @@ def _records(g) -> dict[str, dict]:
     return records
 
 
-def _column(values: list) -> tuple[np.ndarray, bool]:
+def column(values: list) -> tuple[np.ndarray, bool]:
     """One dataset of a record field over all points: ``(data, is_text)``; arrays padded with NaN."""
     present = [v for v in values if v is not None]
     if any(isinstance(v, str) for v in present):       # text, or numbers mixed with a reason (kept as text)
@@ -138,7 +138,7 @@ def write_points(path: Path, records: dict[str, dict], study_toml: str, inputs, 
         for r in records.values():
             fields += [f for f in r if f not in fields]
         for name in fields:
-            data, text = _column([records[k].get(name) for k in keys])
+            data, text = column([records[k].get(name) for k in keys])
             unit, description = units.get(name, ("s" if name == "wall_s" else "", ""))
             write_dataset(g, name, data, "" if text else unit, description)
 
